@@ -1,0 +1,82 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Application
+    sphFoam
+
+Group
+    grpLagrangianSolvers
+
+Description
+    Weakly compressible SPH solver for free-surface flow. The background
+    mesh (blockMesh) bounds the domain and gives the wall patches; the
+    particles and their physics are configured in constant/sphProperties
+    and written as the lagrangian cloud of each output time.
+
+Usage
+    \verbatim
+        blockMesh
+        sphFoam [-case dir]
+    \endverbatim
+
+    Threads: OMP_NUM_THREADS. Restart: startFrom latestTime in controlDict.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "sphCloud.H"
+#include "clockTime.H"
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Weakly compressible SPH solver for free-surface flow"
+    );
+
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    sphCloud cloud(mesh);
+
+    const label reportInterval =
+        cloud.dict().getOrDefault<label>("reportInterval", 100);
+    const scalar startTime = runTime.value();
+    clockTime wallClock;
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        runTime.setDeltaT(cloud.maxDeltaT());
+        ++runTime;
+
+        cloud.evolve();
+
+        const bool writing = runTime.writeTime();
+        if (writing || cloud.nSteps() % reportInterval == 1)
+        {
+            const scalar wall = wallClock.elapsedTime();
+            const scalar done = runTime.value() - startTime;
+            const scalar left = runTime.endTime().value() - runTime.value();
+            Info<< "Time = " << runTime.timeName()
+                << "  deltaT = " << runTime.deltaTValue()
+                << "  step " << cloud.nSteps() << "  ";
+            cloud.report(Info);
+            Info<< "  wall " << wall << " s  ETA "
+                << (done > 0 ? wall*left/done : 0) << " s" << endl;
+        }
+
+        runTime.write();
+    }
+
+    Info<< nl << "End: " << cloud.nSteps() << " steps, "
+        << runTime.elapsedCpuTime() << " s CPU, "
+        << runTime.elapsedClockTime() << " s wall" << nl << endl;
+
+    return 0;
+}

@@ -1,0 +1,365 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+\*---------------------------------------------------------------------------*/
+
+#include "sphCloud.H"
+#include "sphCheck.H"
+#include "particleGenerator.H"
+#include "vtpSeriesWriter.H"
+#include "uniformDimensionedFields.H"
+#include "Time.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(sphCloud, 0);
+}
+
+
+namespace
+{
+    Foam::word readCloudName(const Foam::fvMesh& mesh)
+    {
+        using namespace Foam;
+        IOdictionary dict
+        (
+            IOobject
+            (
+                "sphProperties", mesh.time().constant(), mesh,
+                IOobject::MUST_READ, IOobject::NO_WRITE, false
+            )
+        );
+        return dict.getOrDefault<word>("cloudName", "sphCloud");
+    }
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::sphCloud::readResolution()
+{
+    params_.dx = sphCheck::positive<scalar>(dict_, "particleSpacing");
+    const scalar hdx =
+        sphCheck::inRange<scalar>(dict_, "smoothingRatio", 1, 3, 1.3);
+    params_.h = hdx*params_.dx;
+    params_.nDim = mesh_.nSolutionD();
+
+    const boundBox bb(mesh_.points(), false);
+    if (params_.dx > 0.5*cmptMax(bb.span()))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Invalid particleSpacing " << params_.dx << " in "
+            << dict_.name() << ": larger than half the mesh size "
+            << bb.span() << nl << "    allowed range: 0 < particleSpacing"
+            << " < " << 0.5*cmptMax(bb.span()) << exit(FatalIOError);
+    }
+
+    params_.kernel = dict_.getOrDefault<word>("kernel", "cubicSpline");
+    kernel_ = sphKernel::New(params_.kernel, params_.h, params_.nDim, dict_);
+    if (!(kernel_->W(0) > 0))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "kernel " << params_.kernel << " is not defined in "
+            << params_.nDim << "D" << exit(FatalIOError);
+    }
+
+    const word visc(dict_.getOrDefault<word>("viscosity", "laminar"));
+    if (visc == "laminar" || visc == "laminarArtificial")
+    {
+        params_.nu = dict_.optionalSubDict("laminarCoeffs").get<scalar>("nu");
+    }
+
+    wallLayers_ =
+        dict_.found("walls")
+      ? sphCheck::inRange<label>(dict_.subDict("walls"), "layers", 1, 10, 4)
+      : 0;
+    reorderInterval_ =
+        sphCheck::inRange<label>(dict_, "reorderInterval", 1, 100000, 20);
+    maxDensityVariation_ =
+        sphCheck::inRange<scalar>(dict_, "maxDensityVariation", 1e-3, 10, 0.2);
+
+    const dictionary& ts = dict_.optionalSubDict("timeStep");
+    acousticCoeff_ = sphCheck::inRange<scalar>(ts, "acousticCoeff", 1e-3, 1, 0.25);
+    forceCoeff_ = sphCheck::inRange<scalar>(ts, "forceCoeff", 1e-3, 1, 0.25);
+    viscousCoeff_ = sphCheck::inRange<scalar>(ts, "viscousCoeff", 1e-3, 1, 0.125);
+}
+
+
+void Foam::sphCloud::generate()
+{
+    Info<< "sphCloud " << name() << ": generating particles at spacing "
+        << params_.dx << endl;
+
+    particleGenerator gen(mesh_, params_.dx);
+
+    if (!dict_.found("fluid"))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Missing sub-dictionary 'fluid' in " << dict_.name() << nl
+            << "    e.g. fluid { source setFieldsDict; }  (sources:"
+            << " setFieldsDict regions alpha)" << exit(FatalIOError);
+    }
+    gen.fluid(dict_.subDict("fluid"), params_.rho0, particles_);
+    if (dict_.found("walls"))
+    {
+        gen.walls(dict_.subDict("walls"), params_.rho0, particles_);
+    }
+    forAll(particles_.origId, i)
+    {
+        particles_.origId[i] = i;
+    }
+}
+
+
+void Foam::sphCloud::evaluate()
+{
+    eos_->pressure(particles_.rho, particles_.p);
+    search_->build(particles_.x);
+    interaction_->rates(particles_, *search_, g_, rates_);
+    ratesCurrent_ = true;
+}
+
+
+void Foam::sphCloud::reorder()
+{
+    search_->build(particles_.x);
+    particles_.reorder(search_->cellOrder());
+    ratesCurrent_ = false;
+}
+
+
+void Foam::sphCloud::checkState() const
+{
+    const label n = particles_.size();
+    const scalar rho0 = params_.rho0;
+    label bad = -1;
+    scalar maxDev = 0;
+    label worst = -1;
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar r = particles_.rho[i];
+        if (!std::isfinite(r) || !std::isfinite(magSqr(particles_.U[i])))
+        {
+            bad = i;
+            break;
+        }
+        if (particles_.kind[i] == sphParticles::FLUID)
+        {
+            const scalar dev = mag(r/rho0 - 1);
+            if (dev > maxDev) { maxDev = dev; worst = i; }
+        }
+    }
+
+    if (bad >= 0 || maxDev > maxDensityVariation_)
+    {
+        const label i = bad >= 0 ? bad : worst;
+        FatalErrorInFunction
+            << "SPH run diverged at time " << time().timeName() << " (step "
+            << nSteps_ << ", dt " << time().deltaTValue() << "):" << nl
+            << "    particle " << particles_.origId[i] << " ("
+            << sphParticles::kindNames[sphParticles::kindType(particles_.kind[i])]
+            << ") at " << particles_.x[i] << " has U " << particles_.U[i]
+            << ", rho " << particles_.rho[i] << nl
+            << "    max |rho/rho0 - 1| = " << maxDev << " (limit "
+            << "maxDensityVariation " << maxDensityVariation_ << ")" << nl
+            << "    The last written time is kept. Try smaller timeStep"
+            << " coefficients, a larger c0 or more XSPH/viscosity."
+            << exit(FatalError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sphCloud::sphCloud(const fvMesh& mesh)
+:
+    cloud(mesh, readCloudName(mesh)),
+    mesh_(mesh),
+    dict_
+    (
+        IOobject
+        (
+            "sphProperties", mesh.time().constant(), mesh,
+            IOobject::MUST_READ, IOobject::NO_WRITE
+        )
+    ),
+    ratesCurrent_(false),
+    g_(Zero),
+    wallLayers_(0),
+    reorderInterval_(20),
+    nSteps_(0)
+{
+    readResolution();
+
+    IOobject gIO
+    (
+        "g", mesh.time().constant(), mesh,
+        IOobject::MUST_READ, IOobject::NO_WRITE, false
+    );
+    if (gIO.typeHeaderOk<uniformDimensionedVectorField>(true))
+    {
+        g_ = uniformDimensionedVectorField(gIO).value();
+    }
+    params_.g = g_;
+
+    // Reference density before the particles (their mass needs it)
+    params_.rho0 =
+        dict_.optionalSubDict
+        (
+            dict_.getOrDefault<word>("equationOfState", "Tait") + "Coeffs"
+        ).getOrDefault<scalar>("rho0", 1000);
+
+    const bool restart = readParticles();
+    if (!restart)
+    {
+        generate();
+    }
+
+    if (particles_.count(sphParticles::FLUID) == 0)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "No fluid particles in cloud " << name() << " at time "
+            << time().timeName() << ": check 'fluid' in " << dict_.name()
+            << exit(FatalIOError);
+    }
+
+    params_.fluidHeight =
+        particleGenerator::fluidHeight(particles_, g_, params_.dx);
+    eos_ = equationOfState::New(dict_, params_);
+
+    if (!restart)
+    {
+        particleGenerator::hydrostatic
+        (
+            particles_, g_, params_.dx, wallLayers_, *eos_
+        );
+    }
+    eos_->pressure(particles_.rho, particles_.p);
+
+    const bool haveWalls = particles_.count(sphParticles::FLUID) < particles_.size();
+    interaction_ = sphInteraction::New(dict_, params_, haveWalls);
+    integrator_ = sphTimeIntegration::New(dict_, params_.rho0);
+
+    // Grid over the mesh and the wall layers behind it
+    boundBox bb(mesh.points(), false);
+    bb.add(boundBox(particles_.x, false));
+    bb.inflate(1e-6);
+    search_.reset
+    (
+        new linkedCellList(bb, interaction_->radius(), mesh.solutionD())
+    );
+    rates_.setSize(particles_.size());
+
+    vtp_.reset(new vtpSeriesWriter(mesh.time(), name()));
+
+    Info<< "sphCloud " << name() << ": " << particles_.size() << " particles ("
+        << particles_.count(sphParticles::FLUID) << " fluid, "
+        << particles_.count(sphParticles::WALL) << " wall), "
+        << params_.nDim << "D, dx " << params_.dx << ", h " << params_.h
+        << ", kernel " << params_.kernel << ", c0 " << params_.c0
+        << ", " << sphParticles::bytesPerParticle() + 14*sizeof(scalar) + 2*sizeof(label)
+        << " bytes/particle" << nl << endl;
+
+    if (!restart)
+    {
+        reorder();
+        write();
+    }
+}
+
+
+Foam::sphCloud::~sphCloud()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::sphCloud::maxDeltaT()
+{
+    if (!ratesCurrent_)
+    {
+        evaluate();
+    }
+
+    scalar rhoMax = 0, f2Max = 0;
+    forAll(particles_.rho, i)
+    {
+        if (particles_.kind[i] == sphParticles::FLUID)
+        {
+            rhoMax = max(rhoMax, particles_.rho[i]);
+            f2Max = max(f2Max, magSqr(rates_.dUdt[i]));
+        }
+    }
+
+    const scalar h = params_.h;
+    scalar dt = acousticCoeff_*h/eos_->c(rhoMax);
+    if (f2Max > 0)
+    {
+        dt = min(dt, forceCoeff_*Foam::sqrt(h/Foam::sqrt(f2Max)));
+    }
+    if (interaction_->nu() > 0)
+    {
+        dt = min(dt, viscousCoeff_*h*h/interaction_->nu());
+    }
+    return dt;
+}
+
+
+void Foam::sphCloud::evolve()
+{
+    if (!ratesCurrent_)
+    {
+        evaluate();
+    }
+
+    integrator_->advance
+    (
+        particles_, rates_, [this]() { evaluate(); }, time().deltaTValue()
+    );
+    ratesCurrent_ = false;
+    ++nSteps_;
+
+    if (nSteps_ % reorderInterval_ == 0)
+    {
+        reorder();
+    }
+    checkState();
+}
+
+
+Foam::scalar Foam::sphCloud::maxSpeed() const
+{
+    scalar u2 = 0;
+    forAll(particles_.U, i)
+    {
+        if (particles_.kind[i] == sphParticles::FLUID)
+        {
+            u2 = max(u2, magSqr(particles_.U[i]));
+        }
+    }
+    return Foam::sqrt(u2);
+}
+
+
+Foam::scalar Foam::sphCloud::maxDensityDeviation() const
+{
+    scalar dev = 0;
+    forAll(particles_.rho, i)
+    {
+        if (particles_.kind[i] == sphParticles::FLUID)
+        {
+            dev = max(dev, mag(particles_.rho[i]/params_.rho0 - 1));
+        }
+    }
+    return dev;
+}
+
+
+void Foam::sphCloud::report(Ostream& os) const
+{
+    os  << "particles " << particles_.size()
+        << "  max|U| " << maxSpeed()
+        << "  max|rho/rho0-1| " << maxDensityDeviation();
+}

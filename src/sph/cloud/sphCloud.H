@@ -1,0 +1,159 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::sphCloud
+
+Description
+    A cloud of SPH particles on a background mesh: the particles (structure
+    of arrays), the neighbour search, and the run-time selected models, all
+    configured from constant/sphProperties.
+
+    On construction it reads the cloud of the start time
+    (<time>/lagrangian/<name>/) or, when there is none, generates the
+    particles from the mesh patches and the fluid regions, sets the
+    hydrostatic density and writes them at the start time.
+
+    It is an OpenFOAM cloud (an objectRegistry under lagrangian/<name>), so
+    runTime.write() writes it: one IOField per particle field plus the
+    positions file (v1706 format) and uniform/.../cloudProperties, which
+    foamToVTK, the ParaView OpenFOAM reader and the restart all read. Each
+    write also adds a compressed .vtp to VTK/<name>.pvd.
+
+Usage
+    constant/sphProperties, the essentials:
+    \verbatim
+        cloudName        sphCloud;
+        particleSpacing  0.00365;
+        smoothingRatio   1.3;               // h/dx, 1 to 3
+        kernel           cubicSpline;
+        walls            { patches (leftWall rightWall lowerWall); layers 4; }
+        fluid            { source setFieldsDict; }
+        reorderInterval  20;                // steps between sorts by cell
+        maxDensityVariation 0.2;            // divergence stop, |rho/rho0-1|
+    \endverbatim
+
+SourceFiles
+    sphCloud.C
+    sphCloudIO.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphCloud_H
+#define sphCloud_H
+
+#include "cloud.H"
+#include "fvMesh.H"
+#include "IOdictionary.H"
+#include "sphParticles.H"
+#include "sphRates.H"
+#include "sphParameters.H"
+#include "sphKernel.H"
+#include "linkedCellList.H"
+#include "equationOfState.H"
+#include "sphInteraction.H"
+#include "sphTimeIntegration.H"
+
+namespace Foam
+{
+
+class vtpSeriesWriter;
+
+class sphCloud
+:
+    public cloud
+{
+    const fvMesh& mesh_;
+    IOdictionary dict_;
+    sphParameters params_;
+
+    sphParticles particles_;
+    sphRates rates_;
+    bool ratesCurrent_;
+
+    autoPtr<sphKernel> kernel_;
+    autoPtr<equationOfState> eos_;
+    autoPtr<sphInteraction> interaction_;
+    autoPtr<sphTimeIntegration> integrator_;
+    autoPtr<linkedCellList> search_;
+    autoPtr<vtpSeriesWriter> vtp_;
+
+    vector g_;
+    label wallLayers_;
+    label reorderInterval_;
+    label nSteps_;
+    scalar acousticCoeff_;
+    scalar forceCoeff_;
+    scalar viscousCoeff_;
+    scalar maxDensityVariation_;
+
+    // Private Member Functions
+
+        //- Validated resolution entries of sphProperties
+        void readResolution();
+
+        //- Generate particles, returns the number of wall particles
+        void generate();
+
+        //- Recompute p, the neighbour grid and the rates
+        void evaluate();
+
+        //- Sort all particle fields by cell
+        void reorder();
+
+        //- Stop with a diagnosis if the state is not finite or diverged
+        void checkState() const;
+
+        //- Read the cloud of the current time; false if there is none
+        bool readParticles();
+
+public:
+
+    TypeName("sphCloud");
+
+    //- Read or generate the cloud of the start time
+    sphCloud(const fvMesh& mesh);
+
+    ~sphCloud();
+
+    // Access
+
+        const sphParticles& particles() const { return particles_; }
+        const sphParameters& parameters() const { return params_; }
+        const sphKernel& kernel() const { return *kernel_; }
+        const equationOfState& eos() const { return *eos_; }
+        const IOdictionary& dict() const { return dict_; }
+        label nSteps() const { return nSteps_; }
+
+    // Evolution
+
+        //- Largest stable time step of the current state (eq. 10)
+        scalar maxDeltaT();
+
+        //- Advance all particles by the time step of runTime
+        void evolve();
+
+        //- Log line: particles, max |U|, max |rho/rho0 - 1|
+        void report(Ostream& os) const;
+
+        scalar maxSpeed() const;
+        scalar maxDensityDeviation() const;
+
+    // IO
+
+        //- Write the positions, fields and the .vtp of the current time
+        virtual bool writeObject
+        (
+            IOstream::streamFormat fmt,
+            IOstream::versionNumber ver,
+            IOstream::compressionType cmp,
+            const bool valid
+        ) const;
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,191 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Description
+    Reading and writing the cloud as an OpenFOAM lagrangian cloud:
+
+        <time>/lagrangian/<name>/positions    (x y z) celli, v1706 format
+        <time>/lagrangian/<name>/U, rho, p, mass, kind, patch, origId, origProcId
+        <time>/uniform/lagrangian/<name>/cloudProperties  (geometry positions)
+
+    Positions are written from the particle coordinates directly, so a
+    binary write and read back are bit-identical (ascii keeps
+    writePrecision digits). Particles outside the mesh (the wall layers)
+    carry the nearest cell.
+
+\*---------------------------------------------------------------------------*/
+
+#include "sphCloud.H"
+#include "sphPositionsIO.H"
+#include "vtpSeriesWriter.H"
+#include "IOField.H"
+#include "treeDataCell.H"
+#include "indexedOctree.H"
+
+namespace
+{
+    template<class Type, class ListType>
+    void writeField
+    (
+        const Foam::sphCloud& c,
+        const Foam::word& name,
+        const ListType& values
+    )
+    {
+        using namespace Foam;
+        IOField<Type> f
+        (
+            IOobject
+            (
+                name, c.time().timeName(), c,
+                IOobject::NO_READ, IOobject::NO_WRITE, false
+            ),
+            values.size()
+        );
+        forAll(values, i)
+        {
+            f[i] = values[i];
+        }
+        f.write();
+    }
+
+    template<class Type>
+    Foam::IOField<Type> readField(const Foam::sphCloud& c, const Foam::word& name)
+    {
+        using namespace Foam;
+        IOobject io
+        (
+            name, c.time().timeName(), c,
+            IOobject::MUST_READ, IOobject::NO_WRITE, false
+        );
+        if (!io.typeHeaderOk<IOField<Type>>(false))
+        {
+            FatalErrorInFunction
+                << "Cannot read particle field " << io.objectPath()
+                << " needed to restart cloud " << c.name()
+                << exit(FatalError);
+        }
+        return IOField<Type>(io);
+    }
+}
+
+
+bool Foam::sphCloud::readParticles()
+{
+    sphPositionsIO positions
+    (
+        IOobject
+        (
+            "positions", time().timeName(), *this,
+            IOobject::READ_IF_PRESENT, IOobject::NO_WRITE, false
+        )
+    );
+    if (!positions.headerOk())
+    {
+        return false;
+    }
+
+    const pointField x(positions.readPositions());
+    const label n = x.size();
+    Info<< "sphCloud " << name() << ": reading " << n << " particles from "
+        << positions.objectPath() << endl;
+
+    const IOField<vector> U(readField<vector>(*this, "U"));
+    const IOField<scalar> rho(readField<scalar>(*this, "rho"));
+    const IOField<scalar> m(readField<scalar>(*this, "mass"));
+    const IOField<label> kind(readField<label>(*this, "kind"));
+    const IOField<label> patch(readField<label>(*this, "patch"));
+    const IOField<label> origId(readField<label>(*this, "origId"));
+
+    if
+    (
+        U.size() != n || rho.size() != n || m.size() != n
+     || kind.size() != n || patch.size() != n || origId.size() != n
+    )
+    {
+        FatalErrorInFunction
+            << "Particle fields of cloud " << name() << " at time "
+            << time().timeName() << " differ in size from positions ("
+            << n << ")" << exit(FatalError);
+    }
+
+    particles_.setSize(n);
+    particles_.x = x;
+    particles_.U = U;
+    particles_.rho = rho;
+    particles_.m = m;
+    particles_.kind = kind;
+    particles_.patch = patch;
+    particles_.origId = origId;
+    particles_.p = Zero;
+    return true;
+}
+
+
+bool Foam::sphCloud::writeObject
+(
+    IOstream::streamFormat fmt,
+    IOstream::versionNumber ver,
+    IOstream::compressionType cmp,
+    const bool valid
+) const
+{
+    const sphParticles& P = particles_;
+    const label n = P.size();
+
+    // Cell of each particle; wall layers lie outside the mesh
+    labelList cells(n);
+    const indexedOctree<treeDataCell>& tree = mesh_.cellTree();
+    const scalar span2 = magSqr(mesh_.bounds().span());
+    forAll(cells, i)
+    {
+        label c = tree.findInside(P.x[i]);
+        if (c < 0)
+        {
+            c = tree.shapes().cellLabels()[tree.findNearest(P.x[i], span2).index()];
+        }
+        cells[i] = c;
+    }
+
+    // Positions format, read by Cloud<passiveParticle> and ParaView
+    IOdictionary props
+    (
+        IOobject
+        (
+            "cloudProperties", time().timeName(),
+            "uniform"/cloud::prefix/name(), db(),
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        )
+    );
+    props.add("geometry", word("positions"));
+    props.subDictOrAdd("processor0").add("particleCount", n);
+    props.regIOobject::writeObject(IOstream::ASCII, ver, cmp, true);
+
+    sphPositionsIO positions
+    (
+        IOobject
+        (
+            "positions", time().timeName(), *this,
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        ),
+        P.x,
+        cells
+    );
+    positions.writeObject(fmt, ver, cmp, true);
+
+    writeField<vector>(*this, "U", P.U);
+    writeField<scalar>(*this, "rho", P.rho);
+    writeField<scalar>(*this, "p", P.p);
+    writeField<scalar>(*this, "mass", P.m);
+    writeField<label>(*this, "kind", P.kind);
+    writeField<label>(*this, "patch", P.patch);
+    writeField<label>(*this, "origId", P.origId);
+    writeField<label>(*this, "origProcId", labelList(n, Pstream::myProcNo()));
+
+    vtp_->write(P);
+
+    return true;
+}

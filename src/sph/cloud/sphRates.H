@@ -1,0 +1,41 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::sphRates
+
+Description
+    Time derivatives from one evaluation of the pair interactions: dU/dt,
+    drho/dt, and the XSPH velocity correction (zero when XSPH is off).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphRates_H
+#define sphRates_H
+
+#include "vectorField.H"
+#include "scalarField.H"
+
+namespace Foam
+{
+
+struct sphRates
+{
+    vectorField dUdt;
+    scalarField drhodt;
+    vectorField xsph;
+
+    void setSize(const label n)
+    {
+        dUdt.setSize(n, Zero);
+        drhodt.setSize(n, Zero);
+        xsph.setSize(n, Zero);
+    }
+};
+
+} // End namespace Foam
+
+#endif

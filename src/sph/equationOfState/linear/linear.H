@@ -1,0 +1,56 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::equationsOfState::linear
+
+Description
+    Linear (isothermal) equation of state, p = c0^2 (rho - rho0) (Morris,
+    Fox & Zhu 1997).
+
+Usage
+    \verbatim
+        equationOfState linear;
+        linearCoeffs { rho0 1000; }
+    \endverbatim
+
+SourceFiles
+    linear.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef equationsOfState_linear_H
+#define equationsOfState_linear_H
+
+#include "equationOfState.H"
+
+namespace Foam
+{
+namespace equationsOfState
+{
+
+class linear
+:
+    public equationOfState
+{
+    scalar c02_;
+
+public:
+
+    TypeName("linear");
+
+    linear(const dictionary& dict, sphParameters& params);
+
+    virtual scalar p(const scalar rho) const { return c02_*(rho - rho0_); }
+    virtual scalar rho(const scalar p) const { return rho0_ + p/c02_; }
+    virtual scalar c(const scalar) const { return c0_; }
+    virtual void pressure(const UList<scalar>& rho, UList<scalar>& p) const;
+};
+
+} // End namespace equationsOfState
+} // End namespace Foam
+
+#endif

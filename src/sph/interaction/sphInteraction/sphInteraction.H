@@ -1,0 +1,89 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::sphInteraction
+
+Description
+    Run-time selectable pair interaction: one sweep over all particle pairs
+    giving dU/dt, drho/dt and the XSPH correction. The concrete classes are
+    compile-time compositions of a kernel and per-pair policies (viscosity,
+    XSPH, wall force), the way thermophysics composes thermoType, so a term a
+    case switches off is not in its loop at all. New() composes the name
+
+        weaklyCompressible<kernel,viscosity,XSPH|none,wallForce>
+
+    from constant/sphProperties and looks it up; sphInteractions*.C is the
+    one list of compiled combinations.
+
+Usage
+    \verbatim
+        kernel      cubicSpline;
+        viscosity   laminar;
+        XSPH        { epsilon 0.03; }
+        wallForce   LennardJones;
+    \endverbatim
+
+SourceFiles
+    sphInteraction.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphInteraction_H
+#define sphInteraction_H
+
+#include "runTimeSelectionTables.H"
+#include "sphParticles.H"
+#include "sphRates.H"
+#include "sphParameters.H"
+#include "linkedCellList.H"
+
+namespace Foam
+{
+
+class sphInteraction
+{
+public:
+
+    TypeName("sphInteraction");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        sphInteraction,
+        dictionary,
+        (const dictionary& dict, sphParameters& params),
+        (dict, params)
+    );
+
+    static autoPtr<sphInteraction> New
+    (
+        const dictionary& dict,
+        sphParameters& params,
+        const bool haveWalls
+    );
+
+    virtual ~sphInteraction() = default;
+
+    //- Support radius of the kernel
+    virtual scalar radius() const = 0;
+
+    //- Kinematic viscosity (for the viscous time-step limit)
+    virtual scalar nu() const = 0;
+
+    //- Rates of all particles; p must be up to date
+    virtual void rates
+    (
+        const sphParticles& particles,
+        const linkedCellList& search,
+        const vector& g,
+        sphRates& r
+    ) const = 0;
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,16 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Description
+    Compiled pair interactions with the cubicSpline kernel (one file per kernel
+    so that a parallel build splits the work).
+
+\*---------------------------------------------------------------------------*/
+
+#include "makeSphInteraction.H"
+#include "cubicSpline.H"
+
+makeSphInteractions(cubicSpline)

@@ -1,0 +1,96 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+\*---------------------------------------------------------------------------*/
+
+template<class Kernel, class Viscosity, class Xsph, class WallForce>
+void Foam::weaklyCompressible<Kernel, Viscosity, Xsph, WallForce>::rates
+(
+    const sphParticles& P,
+    const linkedCellList& search,
+    const vector& g,
+    sphRates& R
+) const
+{
+    const label n = P.size();
+    const UList<point>& x = P.x;
+    const UList<vector>& U = P.U;
+    const UList<scalar>& rho = P.rho;
+    const UList<scalar>& p = P.p;
+    const UList<scalar>& m = P.m;
+    const UList<label>& kind = P.kind;
+
+    const scalar eps = xsph_.epsilon();
+
+    #pragma omp parallel for schedule(dynamic, 256)
+    for (label a = 0; a < n; ++a)
+    {
+        const vector& ua = U[a];
+        scalar drho = 0;
+
+        if (kind[a] != sphParticles::FLUID)
+        {
+            search.forEachNeighbour
+            (
+                a, x,
+                [&](const label b, const vector& rab, const scalar r2)
+                {
+                    if (kind[b] == sphParticles::FLUID)
+                    {
+                        const scalar F = kernel_.gradFactor(Foam::sqrt(r2));
+                        drho += m[b]*((ua - U[b]) & rab)*F;
+                    }
+                }
+            );
+            R.drhodt[a] = drho;
+            R.dUdt[a] = Zero;
+            continue;
+        }
+
+        const scalar rhoA = rho[a];
+        const scalar pA = p[a]/(rhoA*rhoA);
+        vector acc = Zero;
+        vector dx = Zero;
+
+        search.forEachNeighbour
+        (
+            a, x,
+            [&](const label b, const vector& rab, const scalar r2)
+            {
+                const scalar r = Foam::sqrt(r2);
+                const scalar F = kernel_.gradFactor(r);
+                const vector uab = ua - U[b];
+                const scalar mb = m[b];
+                const scalar rhoB = rho[b];
+
+                drho += mb*(uab & rab)*F;
+                acc -= (mb*(pA + p[b]/(rhoB*rhoB))*F)*rab;
+
+                if constexpr (Viscosity::enabled)
+                {
+                    acc += viscosity_.accel(mb, rhoA, rhoB, rab, uab, r2, F);
+                }
+                if (kind[b] == sphParticles::FLUID)
+                {
+                    if constexpr (Xsph::enabled)
+                    {
+                        dx += xsph_.term(mb, rhoA, rhoB, uab, kernel_.W(r));
+                    }
+                }
+                else if constexpr (WallForce::enabled)
+                {
+                    acc += wallForce_.accel(rab, r2);
+                }
+            }
+        );
+
+        R.drhodt[a] = drho;
+        R.dUdt[a] = acc + g;
+        if constexpr (Xsph::enabled)
+        {
+            R.xsph[a] = eps*dx;
+        }
+    }
+}

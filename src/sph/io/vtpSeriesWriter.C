@@ -1,0 +1,177 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+\*---------------------------------------------------------------------------*/
+
+// VTK first: OpenFOAM's Foam::vtk namespace would make ::vtk ambiguous
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include "vtpSeriesWriter.H"
+#include "OFstream.H"
+#include "IFstream.H"
+#include "OSspecific.H"
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace
+{
+    template<class ArrayType, class ListType>
+    vtkSmartPointer<ArrayType> makeArray
+    (
+        const char* name,
+        const ListType& values,
+        const int nCmpt
+    )
+    {
+        auto arr = vtkSmartPointer<ArrayType>::New();
+        arr->SetName(name);
+        arr->SetNumberOfComponents(nCmpt);
+        arr->SetNumberOfTuples(values.size());
+        auto* data = arr->GetPointer(0);
+        for (Foam::label i = 0; i < values.size(); ++i)
+        {
+            for (int c = 0; c < nCmpt; ++c)
+            {
+                data[nCmpt*i + c] = Foam::component(values[i], c);
+            }
+        }
+        return arr;
+    }
+}
+
+
+Foam::vtpSeriesWriter::vtpSeriesWriter(const Time& time, const word& cloudName)
+:
+    time_(time),
+    cloudName_(cloudName),
+    dir_(time.globalPath()/"VTK")
+{
+    readSeries();
+}
+
+
+Foam::fileName Foam::vtpSeriesWriter::pvdPath() const
+{
+    return dir_/cloudName_ + ".pvd";
+}
+
+
+void Foam::vtpSeriesWriter::readSeries()
+{
+    // Keep the entries of an earlier run up to the start time
+    std::ifstream is(pvdPath());
+    if (!is.good()) return;
+    std::stringstream buf;
+    buf << is.rdbuf();
+    const std::string text = buf.str();
+    const std::regex entry
+    (
+        "<DataSet timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\""
+    );
+    const scalar t0 = time_.value();
+    for (std::sregex_iterator it(text.begin(), text.end(), entry), end; it != end; ++it)
+    {
+        const scalar t = std::stod((*it)[1].str());
+        if (t < t0 - 0.5*time_.deltaTValue())
+        {
+            series_.append(Tuple2<scalar, fileName>(t, (*it)[2].str()));
+        }
+    }
+}
+
+
+void Foam::vtpSeriesWriter::writeSeries() const
+{
+    const fileName tmp(pvdPath() + ".tmp");
+    {
+        OFstream os(tmp);
+        os  << "<?xml version=\"1.0\"?>" << nl
+            << "<VTKFile type=\"Collection\" version=\"0.1\">" << nl
+            << "  <Collection>" << nl;
+        for (const auto& e : series_)
+        {
+            os  << "    <DataSet timestep=\"" << e.first()
+                << "\" group=\"\" part=\"0\" file=\"" << e.second().c_str()
+                << "\"/>" << nl;
+        }
+        os  << "  </Collection>" << nl << "</VTKFile>" << nl;
+    }
+    // Atomic replace: the index is never half written
+    Foam::mv(tmp, pvdPath());
+}
+
+
+void Foam::vtpSeriesWriter::write(const sphParticles& P) const
+{
+    const label n = P.size();
+
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(n);
+    double* xp = static_cast<double*>(points->GetVoidPointer(0));
+    for (label i = 0; i < n; ++i)
+    {
+        for (direction c = 0; c < 3; ++c) xp[3*i + c] = P.x[i][c];
+    }
+
+    auto verts = vtkSmartPointer<vtkCellArray>::New();
+    for (label i = 0; i < n; ++i)
+    {
+        const vtkIdType id = i;
+        verts->InsertNextCell(1, &id);
+    }
+
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetPoints(points);
+    poly->SetVerts(verts);
+    vtkPointData* pd = poly->GetPointData();
+    pd->AddArray(makeArray<vtkDoubleArray>("U", P.U, 3));
+    pd->AddArray(makeArray<vtkDoubleArray>("rho", P.rho, 1));
+    pd->AddArray(makeArray<vtkDoubleArray>("p", P.p, 1));
+    pd->AddArray(makeArray<vtkIntArray>("kind", P.kind, 1));
+    pd->AddArray(makeArray<vtkIntArray>("patch", P.patch, 1));
+    pd->AddArray(makeArray<vtkIntArray>("origId", P.origId, 1));
+
+    const fileName rel(cloudName_/cloudName_ + "_" + time_.timeName() + ".vtp");
+    mkDir(dir_/cloudName_);
+
+    auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+    writer->SetFileName((dir_/rel).c_str());
+    writer->SetInputData(poly);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    writer->SetCompressorTypeToZLib();
+    writer->SetCompressionLevel(1);
+    if (!writer->Write())
+    {
+        FatalErrorInFunction
+            << "Cannot write " << dir_/rel << exit(FatalError);
+    }
+
+    // Replace an entry of the same time, else append
+    const scalar t = time_.value();
+    bool replaced = false;
+    for (auto& e : series_)
+    {
+        if (mag(e.first() - t) < 0.5*time_.deltaTValue() || e.second() == rel)
+        {
+            e = Tuple2<scalar, fileName>(t, rel);
+            replaced = true;
+        }
+    }
+    if (!replaced)
+    {
+        series_.append(Tuple2<scalar, fileName>(t, rel));
+    }
+    writeSeries();
+}

@@ -1,0 +1,62 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::vtpSeriesWriter
+
+Description
+    Writes the particles of each output time as a zlib-compressed binary
+    VTK PolyData file (with one vertex per particle, so ParaView's Points
+    representation draws them) and keeps VTK/<cloud>.pvd, the time series
+    index ParaView opens directly:
+
+        VTK/<cloud>/<cloud>_<time>.vtp
+        VTK/<cloud>.pvd
+
+    On a restart the entries already in the .pvd up to the start time are
+    kept.
+
+SourceFiles
+    vtpSeriesWriter.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vtpSeriesWriter_H
+#define vtpSeriesWriter_H
+
+#include "Time.H"
+#include "sphParticles.H"
+#include "Tuple2.H"
+
+namespace Foam
+{
+
+class vtpSeriesWriter
+{
+    const Time& time_;
+    const word cloudName_;
+    fileName dir_;
+
+    //- (time, file relative to VTK/) of the series
+    mutable DynamicList<Tuple2<scalar, fileName>> series_;
+
+    void readSeries();
+    void writeSeries() const;
+
+public:
+
+    vtpSeriesWriter(const Time& time, const word& cloudName);
+
+    //- Write the particles at the current time and update the .pvd
+    void write(const sphParticles& particles) const;
+
+    //- Path of the .pvd
+    fileName pvdPath() const;
+};
+
+} // End namespace Foam
+
+#endif

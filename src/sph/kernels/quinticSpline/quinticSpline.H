@@ -1,0 +1,76 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::sphKernels::quinticSpline
+
+Description
+    Quintic B-spline kernel (Morris, Fox & Zhu 1997), support radius 3h.
+
+        w(s) = (3-s)^5 - 6 (2-s)^5 + 15 (1-s)^5    0 <= s < 1
+             = (3-s)^5 - 6 (2-s)^5                 1 <= s < 2
+             = (3-s)^5                             2 <= s < 3
+
+    sigma_1 = 1/120, sigma_2 = 7/(478 pi), sigma_3 = 3/(359 pi).
+
+Usage
+    \verbatim
+        kernel  quinticSpline;
+    \endverbatim
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphKernels_quinticSpline_H
+#define sphKernels_quinticSpline_H
+
+#include "scalar.H"
+#include "label.H"
+#include "mathematicalConstants.H"
+
+namespace Foam
+{
+namespace sphKernels
+{
+
+struct quinticSpline
+{
+    static const char* typeName() { return "quinticSpline"; }
+
+    static constexpr scalar support = 3;
+
+    static scalar sigma(const label nDim)
+    {
+        const scalar pi = constant::mathematical::pi;
+        return nDim == 1 ? 1.0/120.0
+             : nDim == 2 ? 7.0/(478.0*pi) : 3.0/(359.0*pi);
+    }
+
+    static inline scalar p5(const scalar t) { const scalar t2 = t*t; return t2*t2*t; }
+    static inline scalar p4(const scalar t) { const scalar t2 = t*t; return t2*t2; }
+
+    static inline scalar w(const scalar s)
+    {
+        if (s >= 3) return 0;
+        scalar v = p5(3 - s);
+        if (s < 2) v -= 6*p5(2 - s);
+        if (s < 1) v += 15*p5(1 - s);
+        return v;
+    }
+
+    static inline scalar dw(const scalar s)
+    {
+        if (s >= 3) return 0;
+        scalar v = -5*p4(3 - s);
+        if (s < 2) v += 30*p4(2 - s);
+        if (s < 1) v -= 75*p4(1 - s);
+        return v;
+    }
+};
+
+} // End namespace sphKernels
+} // End namespace Foam
+
+#endif

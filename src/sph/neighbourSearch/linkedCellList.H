@@ -1,0 +1,160 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::linkedCellList
+
+Description
+    Cell-linked list neighbour search on a regular grid of cells one support
+    radius wide over a bounding box. Particles outside the box are clamped
+    into the edge cells, which keeps the search exact (clamping never moves
+    two particles more than one cell apart) for splashes leaving the box.
+
+    A direction with a single cell (the empty direction of a 2D case) has a
+    stencil of one cell: 2D costs 9 cells, 3D 27.
+
+    build() is a counting sort of particle indices by cell, O(N). cellOrder()
+    returns that order, which sphCloud uses to permute all particle fields
+    so that neighbours are close in memory.
+
+    forEachNeighbour(i, x, f) calls f(j, rij, r2) for every j != i with
+    |x_i - x_j| < radius; it reads only, so it is safe inside OpenMP loops.
+
+SourceFiles
+    linkedCellList.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef linkedCellList_H
+#define linkedCellList_H
+
+#include "boundBox.H"
+#include "labelList.H"
+#include "pointField.H"
+#include "Vector.H"
+
+namespace Foam
+{
+
+class linkedCellList
+{
+    scalar radius_;
+    scalar radius2_;
+    point origin_;
+    vector invCell_;
+    Vector<label> n_;
+
+    //- Cell of each particle
+    labelList cellOf_;
+
+    //- Start of each cell's entries in order_, size nCells + 1
+    labelList cellStart_;
+
+    //- Particle indices sorted by cell
+    labelList order_;
+
+    inline label clampIndex(const scalar s, const label nCmpt) const
+    {
+        const label c = label(s);
+        return s < 0 ? 0 : (c >= nCmpt ? nCmpt - 1 : c);
+    }
+
+public:
+
+    //- Grid over bb with cells at least radius wide. Directions flagged
+    //  false in active get one cell (2D empty direction).
+    linkedCellList
+    (
+        const boundBox& bb,
+        const scalar radius,
+        const Vector<label>& active = Vector<label>(1, 1, 1)
+    );
+
+    scalar radius() const { return radius_; }
+    const Vector<label>& nCells() const { return n_; }
+    label size() const { return n_.x()*n_.y()*n_.z(); }
+
+    inline Vector<label> cellIndex(const point& p) const
+    {
+        return Vector<label>
+        (
+            clampIndex((p.x() - origin_.x())*invCell_.x(), n_.x()),
+            clampIndex((p.y() - origin_.y())*invCell_.y(), n_.y()),
+            clampIndex((p.z() - origin_.z())*invCell_.z(), n_.z())
+        );
+    }
+
+    inline label cellLabel(const Vector<label>& c) const
+    {
+        return c.x() + n_.x()*(c.y() + n_.y()*c.z());
+    }
+
+    //- Sort particles into cells
+    void build(const UList<point>& x);
+
+    //- Particle indices in cell order (a permutation)
+    const labelList& cellOrder() const { return order_; }
+
+    template<class Func>
+    inline void forEachNeighbour
+    (
+        const label i,
+        const UList<point>& x,
+        Func&& f
+    ) const;
+
+    //- All neighbour pairs of i by brute force, for testing
+    static labelList bruteForce
+    (
+        const label i,
+        const UList<point>& x,
+        const scalar radius
+    );
+};
+
+
+template<class Func>
+inline void Foam::linkedCellList::forEachNeighbour
+(
+    const label i,
+    const UList<point>& x,
+    Func&& f
+) const
+{
+    const point& xi = x[i];
+    const Vector<label> c = cellIndex(xi);
+
+    const label x0 = c.x() > 0 ? c.x() - 1 : 0;
+    const label x1 = c.x() < n_.x() - 1 ? c.x() + 1 : c.x();
+    const label y0 = c.y() > 0 ? c.y() - 1 : 0;
+    const label y1 = c.y() < n_.y() - 1 ? c.y() + 1 : c.y();
+    const label z0 = c.z() > 0 ? c.z() - 1 : 0;
+    const label z1 = c.z() < n_.z() - 1 ? c.z() + 1 : c.z();
+
+    for (label cz = z0; cz <= z1; ++cz)
+    {
+        for (label cy = y0; cy <= y1; ++cy)
+        {
+            // Cells x0..x1 of one row are contiguous in order_
+            const label row = n_.x()*(cy + n_.y()*cz);
+            const label kEnd = cellStart_[row + x1 + 1];
+            for (label k = cellStart_[row + x0]; k < kEnd; ++k)
+            {
+                const label j = order_[k];
+                const vector rij = xi - x[j];
+                const scalar r2 = magSqr(rij);
+                if (r2 < radius2_ && j != i)
+                {
+                    f(j, rij, r2);
+                }
+            }
+        }
+    }
+}
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,70 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+\*---------------------------------------------------------------------------*/
+
+#include "sphTimeIntegration.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(sphTimeIntegration, 0);
+    defineRunTimeSelectionTable(sphTimeIntegration, dictionary);
+}
+
+
+Foam::sphTimeIntegration::sphTimeIntegration
+(
+    const dictionary&,
+    const scalar rhoRef
+)
+:
+    rhoWallMin_(rhoRef)
+{}
+
+
+Foam::autoPtr<Foam::sphTimeIntegration> Foam::sphTimeIntegration::New
+(
+    const dictionary& dict,
+    const scalar rhoRef
+)
+{
+    const word type(dict.getOrDefault<word>("timeIntegration", "symplectic"));
+
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(type);
+
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown timeIntegration " << type
+            << " for keyword 'timeIntegration'" << nl << nl
+            << "Valid timeIntegration types are:" << nl
+            << dictionaryConstructorTablePtr_->sortedToc()
+            << exit(FatalIOError);
+    }
+
+    return cstrIter()(dict, rhoRef);
+}
+
+
+void Foam::sphTimeIntegration::saveState(const sphParticles& P)
+{
+    x0_ = P.x;
+    U0_ = P.U;
+    rho0_ = P.rho;
+}
+
+
+void Foam::sphTimeIntegration::clampWallDensity(sphParticles& P) const
+{
+    const label n = P.size();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        if (P.kind[i] != sphParticles::FLUID && P.rho[i] < rhoWallMin_)
+        {
+            P.rho[i] = rhoWallMin_;
+        }
+    }
+}

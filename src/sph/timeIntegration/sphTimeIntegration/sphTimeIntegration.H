@@ -1,0 +1,102 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::sphTimeIntegration
+
+Description
+    Run-time selectable second-order time integrator, and the adaptive time
+    step of the paper's eq. 10 (Monaghan 1989, Morris et al. 1997):
+
+        dt = min( Ca h/c_max,  Cf min_a sqrt(h/|f_a|),  Cv h^2/nu )
+
+    with Ca = 0.25, Cf = 0.25, Cv = 0.125 by default. (The printed eq. 10
+    nests the viscous limit inside the force limit; they are separate
+    limits in the sources.)
+
+    Fluid particles are integrated; fixed wall particles only evolve their
+    density (dynamic boundaries) and are never moved.
+
+Usage
+    \verbatim
+        timeIntegration  symplectic;   // symplectic | predictorCorrector
+        timeStep
+        {
+            acousticCoeff   0.25;
+            forceCoeff      0.25;
+            viscousCoeff    0.125;
+        }
+    \endverbatim
+
+SourceFiles
+    sphTimeIntegration.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphTimeIntegration_H
+#define sphTimeIntegration_H
+
+#include "runTimeSelectionTables.H"
+#include "sphParticles.H"
+#include "sphRates.H"
+#include <functional>
+
+namespace Foam
+{
+
+class sphTimeIntegration
+{
+protected:
+
+    //- Start-of-step state
+    pointField x0_;
+    vectorField U0_;
+    scalarField rho0_;
+
+    //- Wall densities are kept at or above this (no suction at walls)
+    scalar rhoWallMin_;
+
+    void saveState(const sphParticles& P);
+
+    void clampWallDensity(sphParticles& P) const;
+
+public:
+
+    TypeName("sphTimeIntegration");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        sphTimeIntegration,
+        dictionary,
+        (const dictionary& dict, const scalar rhoRef),
+        (dict, rhoRef)
+    );
+
+    sphTimeIntegration(const dictionary& dict, const scalar rhoRef);
+
+    static autoPtr<sphTimeIntegration> New
+    (
+        const dictionary& dict,
+        const scalar rhoRef
+    );
+
+    virtual ~sphTimeIntegration() = default;
+
+    //- Advance by dt. R holds the rates at the start of the step on entry;
+    //  evaluate() refreshes R from the current particle state.
+    virtual void advance
+    (
+        sphParticles& P,
+        sphRates& R,
+        const std::function<void()>& evaluate,
+        const scalar dt
+    ) = 0;
+};
+
+} // End namespace Foam
+
+#endif
