@@ -437,7 +437,7 @@ Foam::label Foam::particleGenerator::walls
         {
             point p =
                 o + (lo1 + (i + 0.5)*ds1)*t1 + (lo2 + (j + 0.5)*ds2)*t2
-              - ((k + 0.5)*dx_)*n;
+              + ((k + 0.5)*dx_)*n;
             if (emptyDir_ >= 0) p[emptyDir_] = midPlane_;
 
             if (findCell(p) >= 0 || placed.near(p)) continue;
