@@ -14,7 +14,8 @@ Description
              = (3-s)^5 - 6 (2-s)^5                 1 <= s < 2
              = (3-s)^5                             2 <= s < 3
 
-    sigma_1 = 1/120, sigma_2 = 7/(478 pi), sigma_3 = 3/(359 pi).
+    sigma_1 = 1/120, sigma_2 = 7/(478 pi), sigma_3 = 1/(120 pi)
+    (Liu & Liu 2003 print 3/(359 pi), which integrates to 1.0028).
 
 Usage
     \verbatim
@@ -45,7 +46,7 @@ struct quinticSpline
     {
         const scalar pi = constant::mathematical::pi;
         return nDim == 1 ? 1.0/120.0
-             : nDim == 2 ? 7.0/(478.0*pi) : 3.0/(359.0*pi);
+             : nDim == 2 ? 7.0/(478.0*pi) : 1.0/(120.0*pi);
     }
 
     static inline scalar p5(const scalar t) { const scalar t2 = t*t; return t2*t2*t; }
