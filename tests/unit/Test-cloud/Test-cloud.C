@@ -1,0 +1,100 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+Application
+    Test-cloud
+
+Description
+    On tests/cases/inclinedTank (dx = 0.01, 3 wall layers, a 15-degree
+    slope; run with no time directory but 0 absent):
+    - fluid count and lattice of the box region (20 x 30 at dx/2 offsets);
+    - wall particles of every patch lie at distances (k + 1/2) dx behind
+      the patch plane, k < layers, also on the inclined wall; counts per
+      patch as designed (straight rows along the slope);
+    - write, then read back into a new cloud: every field bit-identical
+      (binary format), i.e. the restart reads the cloud exactly.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "sphCloud.H"
+#include "sphTest.H"
+#include <cstring>
+
+template<class ListType>
+bool sameBits(const ListType& a, const ListType& b)
+{
+    return a.size() == b.size()
+        && std::memcmp(a.cdata(), b.cdata(), a.byteSize()) == 0;
+}
+
+
+int main(int argc, char *argv[])
+{
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    sphParticles first;
+    {
+        sphCloud cloud(mesh);
+        first = cloud.particles();
+        const scalar dx = cloud.parameters().dx;
+
+        // Fluid: 20 x 30 lattice points, at dx/2 offsets from the box corner
+        SPH_CHECK(first.count(sphParticles::FLUID) == 600);
+        forAll(first.x, i)
+        {
+            if (first.kind[i] != sphParticles::FLUID) continue;
+            const scalar fx = first.x[i].x()/dx - 0.5, fy = first.x[i].y()/dx - 0.5;
+            SPH_CHECK_CLOSE(fx - std::round(fx), 0, 1e-9);
+            SPH_CHECK_CLOSE(fy - std::round(fy), 0, 1e-9);
+        }
+
+        // Walls: depth behind each planar patch is (k + 1/2) dx
+        const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+        labelList perPatch(pbm.size(), 0);
+        label offPlane = 0;
+        forAll(first.x, i)
+        {
+            if (first.kind[i] != sphParticles::WALL) continue;
+            const polyPatch& pp = pbm[first.patch[i]];
+            ++perPatch[pp.index()];
+            vector n = sum(pp.faceAreas());
+            n /= mag(n);
+            const scalar d = ((first.x[i] - pp.faceCentres()[0]) & n)/dx - 0.5;
+            if (mag(d - std::round(d)) > 1e-9 || d < -1e-9 || d > 2 + 1e-9)
+            {
+                ++offPlane;
+            }
+        }
+        SPH_CHECK(offPlane == 0);
+        Info<< "wall particles per patch " << perPatch << endl;
+
+        // leftWall: 50 along + 3 extension at the floor, 3 layers
+        SPH_CHECK(perPatch[pbm.findPatchID("leftWall")] == 3*53);
+        // slope: length 0.5/cos(15) = 0.5176 -> 52 rows 0.00995 apart, and
+        // ceil(3 dx/0.00995) = 4 more below the floor
+        SPH_CHECK(perPatch[pbm.findPatchID("slope")] == 3*56);
+        // lowerWall: 50 + 3 + 3, less corner points already placed
+        SPH_CHECK(perPatch[pbm.findPatchID("lowerWall")] > 3*50);
+        SPH_CHECK(perPatch[pbm.findPatchID("lowerWall")] <= 3*56);
+        Info<< "first cloud: " << first.size() << " particles written" << endl;
+    }
+
+    // A second cloud reads what the first wrote
+    {
+        sphCloud cloud(mesh);
+        const sphParticles& second = cloud.particles();
+        SPH_CHECK(sameBits(first.x, second.x));
+        SPH_CHECK(sameBits(first.U, second.U));
+        SPH_CHECK(sameBits(first.rho, second.rho));
+        SPH_CHECK(sameBits(first.m, second.m));
+        SPH_CHECK(sameBits(first.kind, second.kind));
+        SPH_CHECK(sameBits(first.patch, second.patch));
+        SPH_CHECK(sameBits(first.origId, second.origId));
+        SPH_CHECK(sameBits(first.p, second.p));
+    }
+
+    return sphTest::summary("Test-cloud");
+}
