@@ -45,7 +45,10 @@ arrays = [d.GetPointData().GetArrayName(i) for i in range(d.GetPointData().GetNu
 print('pvd: %d times, last %g, points %d, verts %d, arrays %s'
       % (len(pvdTimes), pvdTimes[-1], d.GetNumberOfPoints(), d.GetNumberOfCells(), arrays))
 ok &= d.GetNumberOfPoints() == expected and d.GetNumberOfCells() == expected
-ok &= len(pvdTimes) == len(times) and all(f in arrays for f in fields)
+nTimes = len([t for t in os.listdir(case)
+              if re.match(r'^[0-9.e+-]+$', t) and os.path.isdir(os.path.join(case, t, 'lagrangian'))])
+print('time directories with a cloud:', nTimes)
+ok &= len(pvdTimes) == nTimes and all(f in arrays for f in fields)
 
 print('expected', expected, 'particles:', 'OK' if ok else 'FAIL')
 sys.exit(0 if ok else 1)

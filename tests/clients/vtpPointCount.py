@@ -13,6 +13,6 @@ files = sorted(glob.glob(os.path.join(case, 'VTK', 'lagrangian', 'sphCloud', '*.
 if not files:
     print('FAIL: foamToVTK wrote no cloud file'); sys.exit(1)
 head = open(files[-1], 'rb').read(4000).decode('latin1')
-n = int(re.search(r'NumberOfPoints="(\d+)"', head).group(1))
+n = int(re.search(r'NumberOfPoints=[\'"](\d+)[\'"]', head).group(1))
 print(files[-1], 'points', n, 'expected', expected)
 sys.exit(0 if n == expected else 1)
