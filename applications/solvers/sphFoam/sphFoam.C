@@ -74,9 +74,12 @@ int main(int argc, char *argv[])
         runTime.write();
     }
 
+    const scalar loopTime = wallClock.elapsedTime();
     Info<< nl << "End: " << cloud.nSteps() << " steps, "
-        << runTime.elapsedCpuTime() << " s CPU, "
-        << runTime.elapsedClockTime() << " s wall" << nl << endl;
+        << runTime.elapsedCpuTime() << " s CPU, time loop " << loopTime
+        << " s wall, "
+        << cloud.nSteps()*cloud.particles().size()/max(loopTime, VSMALL)
+        << " particle-steps/s" << nl << endl;
 
     return 0;
 }
