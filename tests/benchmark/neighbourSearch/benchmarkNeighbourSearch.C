@@ -20,6 +20,8 @@ Description
 #include "Random.H"
 #include "clockValue.H"
 #include "OFstream.H"
+#include "IOmanip.H"
+#include "DynamicList.H"
 #include <algorithm>
 #include <vector>
 #include <cstdlib>
@@ -42,8 +44,7 @@ int main(int argc, char* argv[])
             if (N > nMax) continue;
             const scalar dx = 1;
             const label side = label(std::round(std::pow(N, 1.0/nDim)));
-            pointField x;
-            x.reserve(N);
+            DynamicList<point> x(N);
             Random rnd(7);
             for (label k = 0; k < (nDim == 3 ? side : 1); ++k)
             for (label j = 0; j < side; ++j)
