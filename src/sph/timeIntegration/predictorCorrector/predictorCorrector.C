@@ -28,19 +28,7 @@ void Foam::sphTimeIntegrations::predictorCorrector::advance
 {
     const label n = P.size();
     const scalar hdt = 0.5*dt;
-    saveState(P);
-
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
-    {
-        P.rho[i] += hdt*R.drhodt[i];
-        if (P.kind[i] == sphParticles::FLUID)
-        {
-            P.x[i] += hdt*(P.U[i] + R.xsph[i]);
-            P.U[i] += hdt*R.dUdt[i];
-        }
-    }
-    clampWallDensity(P);
+    halfStep(P, R, dt);
 
     evaluate();
 

@@ -63,6 +63,10 @@ protected:
 
     void clampWallDensity(sphParticles& P) const;
 
+    //- Save the start-of-step state, then advance x, u and rho by dt/2
+    //  with the rates R (the predictor both schemes share)
+    void halfStep(sphParticles& P, const sphRates& R, const scalar dt);
+
 public:
 
     TypeName("sphTimeIntegration");
