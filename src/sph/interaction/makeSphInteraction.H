@@ -17,24 +17,27 @@ Description
 #include "viscosityPolicies.H"
 #include "xsphPolicies.H"
 #include "wallForcePolicies.H"
+#include "densityDiffusionPolicies.H"
 #include "addToRunTimeSelectionTable.H"
 
-#define makeSphInteraction(K, V, X, WF)                                       \
+#define makeSphInteraction(K, V, X, WF, DD)                                       \
     namespace Foam                                                            \
     {                                                                         \
         typedef weaklyCompressible                                            \
         <                                                                     \
-            sphKernels::K, sphViscosity::V, sphXsph::X, sphWallForce::WF      \
-        > weaklyCompressible##K##V##X##WF;                                    \
+            sphKernels::K, sphViscosity::V, sphXsph::X, sphWallForce::WF,     \
+            sphDensityDiffusion::DD                                           \
+        > weaklyCompressible##K##V##X##WF##DD;                                \
                                                                               \
         defineTemplateTypeNameAndDebugWithName                                \
         (                                                                     \
-            weaklyCompressible##K##V##X##WF,                                  \
+            weaklyCompressible##K##V##X##WF##DD,                                  \
             (                                                                 \
                 word("weaklyCompressible<") + sphKernels::K::typeName() + ',' \
               + sphViscosity::V::typeName() + ','                             \
               + sphXsph::X::typeName() + ','                                  \
-              + sphWallForce::WF::typeName() + '>'                            \
+              + sphWallForce::WF::typeName() + ','                            \
+              + sphDensityDiffusion::DD::typeName() + '>'                     \
             ).c_str(),                                                        \
             0                                                                 \
         );                                                                    \
@@ -42,22 +45,22 @@ Description
         addToRunTimeSelectionTable                                            \
         (                                                                     \
             sphInteraction,                                                   \
-            weaklyCompressible##K##V##X##WF,                                  \
+            weaklyCompressible##K##V##X##WF##DD,                                  \
             dictionary                                                        \
         );                                                                    \
     }
 
-#define makeSphInteractionsXW(K, V)                                           \
-    makeSphInteraction(K, V, none, none)                                      \
-    makeSphInteraction(K, V, none, LennardJones)                              \
-    makeSphInteraction(K, V, Monaghan, none)                                  \
-    makeSphInteraction(K, V, Monaghan, LennardJones)
+#define makeSphInteractionsXW(K, V, DD)                                       \
+    makeSphInteraction(K, V, none, none, DD)                                  \
+    makeSphInteraction(K, V, none, LennardJones, DD)                          \
+    makeSphInteraction(K, V, Monaghan, none, DD)                              \
+    makeSphInteraction(K, V, Monaghan, LennardJones, DD)
 
-//- All policy combinations of one kernel
-#define makeSphInteractions(K)                                                \
-    makeSphInteractionsXW(K, none)                                            \
-    makeSphInteractionsXW(K, laminar)                                         \
-    makeSphInteractionsXW(K, artificial)                                      \
-    makeSphInteractionsXW(K, laminarArtificial)
+//- All policy combinations of one kernel and density diffusion
+#define makeSphInteractions(K, DD)                                            \
+    makeSphInteractionsXW(K, none, DD)                                        \
+    makeSphInteractionsXW(K, laminar, DD)                                     \
+    makeSphInteractionsXW(K, artificial, DD)                                  \
+    makeSphInteractionsXW(K, laminarArtificial, DD)
 
 #endif

@@ -5,12 +5,13 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Description
-    Compiled pair interactions with the cubicSpline kernel (one file per kernel
-    so that a parallel build splits the work).
+    Compiled pair interactions with the cubicSpline kernel and no density
+    diffusion (one file per kernel and diffusion model so that a parallel
+    build splits the work).
 
 \*---------------------------------------------------------------------------*/
 
 #include "makeSphInteraction.H"
 #include "cubicSpline.H"
 
-makeSphInteractions(cubicSpline)
+makeSphInteractions(cubicSpline, none)

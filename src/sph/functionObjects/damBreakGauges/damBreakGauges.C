@@ -79,7 +79,8 @@ bool Foam::functionObjects::damBreakGauges::write()
     {
         const fileName dir
         (
-            time_.globalPath()/"postProcessing"/name()/time_.timeName()
+            time_.globalPath()/"postProcessing"/name()
+          / time_.timeName(time_.startTime().value())
         );
         mkDir(dir);
         file_.reset(new OFstream(dir/"damBreak.csv"));

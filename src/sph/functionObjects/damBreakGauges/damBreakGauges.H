@@ -30,6 +30,7 @@ Usage
             {
                 type        damBreakGauges;
                 libs        (sph);
+                writeControl writeTime;    // default: every time step
                 cloud       sphCloud;
                 a           0.146;     // column width
                 wall        0;         // x of the wall behind the column

@@ -41,10 +41,24 @@ Foam::autoPtr<Foam::sphInteraction> Foam::sphInteraction::New
         wallForce = "none";
     }
 
+    // delta 0 is no diffusion: select the loop without the term
+    word diffusion(dict.getOrDefault<word>("densityDiffusion", "none"));
+    if
+    (
+        diffusion == "deltaSPH"
+     && sphCheck::inRange<scalar>
+        (
+            dict.optionalSubDict("deltaSPHCoeffs"), "delta", 0, 1, 0.1
+        ) == 0
+    )
+    {
+        diffusion = "none";
+    }
+
     const word name
     (
         "weaklyCompressible<" + kernel + ',' + viscosity + ','
-      + (xsph ? "XSPH" : "none") + ',' + wallForce + '>'
+      + (xsph ? "XSPH" : "none") + ',' + wallForce + ',' + diffusion + '>'
     );
 
     auto cstrIter = dictionaryConstructorTablePtr_->cfind(name);
@@ -54,10 +68,12 @@ Foam::autoPtr<Foam::sphInteraction> Foam::sphInteraction::New
         FatalIOErrorInFunction(dict)
             << "Unknown combination kernel " << kernel << ", viscosity "
             << viscosity << ", XSPH " << (xsph ? "on" : "off")
-            << ", wallForce " << wallForce << nl
+            << ", wallForce " << wallForce
+            << ", densityDiffusion " << diffusion << nl
             << "    kernel:    " << wordList({"cubicSpline", "wendlandC2", "quinticSpline"}) << nl
             << "    viscosity: " << wordList({"none", "laminar", "artificial", "laminarArtificial"}) << nl
             << "    wallForce: " << wordList({"none", "LennardJones"}) << nl
+            << "    densityDiffusion: " << wordList({"none", "deltaSPH"}) << nl
             << nl << "Compiled combinations:" << nl
             << dictionaryConstructorTablePtr_->sortedToc()
             << exit(FatalIOError);

@@ -11,10 +11,10 @@ Description
     Run-time selectable pair interaction: one sweep over all particle pairs
     giving dU/dt, drho/dt and the XSPH correction. The concrete classes are
     compile-time compositions of a kernel and per-pair policies (viscosity,
-    XSPH, wall force), the way thermophysics composes thermoType, so a term a
-    case switches off is not in its loop at all. New() composes the name
+    XSPH, wall force, density diffusion), the way thermophysics composes
+    thermoType, so a term a case switches off is not in its loop at all. New() composes the name
 
-        weaklyCompressible<kernel,viscosity,XSPH|none,wallForce>
+        weaklyCompressible<kernel,viscosity,XSPH|none,wallForce,densityDiffusion>
 
     from constant/sphProperties and looks it up; sphInteractions*.C is the
     one list of compiled combinations.
@@ -25,6 +25,7 @@ Usage
         viscosity   laminar;
         XSPH        { epsilon 0.03; }
         wallForce   LennardJones;
+        densityDiffusion deltaSPH;     // default none
     \endverbatim
 
 SourceFiles

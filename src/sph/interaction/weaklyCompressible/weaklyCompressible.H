@@ -9,10 +9,11 @@ Class
 
 Description
     Weakly compressible SPH pair sweep (Monaghan 1994), composed at compile
-    time from a kernel shape and policies for viscosity, XSPH and the wall
-    force. Per fluid particle a, over neighbours b:
+    time from a kernel shape and policies for viscosity, XSPH, the wall
+    force and density diffusion. Per fluid particle a, over neighbours b:
 
         drho_a/dt = sum_b m_b u_ab . grad_a W_ab                     (eq. 9)
+                    + density diffusion (fluid b)
         du_a/dt   = - sum_b m_b (p_a/rho_a^2 + p_b/rho_b^2) grad_a W_ab
                     + viscous term + wall force + g                  (eq. 8)
 
@@ -38,7 +39,11 @@ SourceFiles
 namespace Foam
 {
 
-template<class Kernel, class Viscosity, class Xsph, class WallForce>
+template
+<
+    class Kernel, class Viscosity, class Xsph, class WallForce,
+    class DensityDiffusion
+>
 class weaklyCompressible
 :
     public sphInteraction
@@ -47,6 +52,7 @@ class weaklyCompressible
     const Viscosity viscosity_;
     const Xsph xsph_;
     const WallForce wallForce_;
+    const DensityDiffusion densityDiffusion_;
 
 public:
 
@@ -57,7 +63,8 @@ public:
         kernel_(params.h, params.nDim),
         viscosity_(dict, params),
         xsph_(dict, params),
-        wallForce_(dict, params)
+        wallForce_(dict, params),
+        densityDiffusion_(dict, params)
     {}
 
     virtual scalar radius() const { return kernel_.radius(); }

@@ -5,8 +5,15 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 \*---------------------------------------------------------------------------*/
 
-template<class Kernel, class Viscosity, class Xsph, class WallForce>
-void Foam::weaklyCompressible<Kernel, Viscosity, Xsph, WallForce>::rates
+template
+<
+    class Kernel, class Viscosity, class Xsph, class WallForce,
+    class DensityDiffusion
+>
+void Foam::weaklyCompressible
+<
+    Kernel, Viscosity, Xsph, WallForce, DensityDiffusion
+>::rates
 (
     const sphParticles& P,
     const linkedCellList& search,
@@ -74,6 +81,10 @@ void Foam::weaklyCompressible<Kernel, Viscosity, Xsph, WallForce>::rates
                 }
                 if (kind[b] == sphParticles::FLUID)
                 {
+                    if constexpr (DensityDiffusion::enabled)
+                    {
+                        drho += densityDiffusion_.term(mb, rhoA, rhoB, rab, F);
+                    }
                     if constexpr (Xsph::enabled)
                     {
                         dx += xsph_.term(mb, rhoA, rhoB, uab, kernel_.W(r));

@@ -1,0 +1,217 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+\*---------------------------------------------------------------------------*/
+
+#include "cloudStatistics.H"
+#include "sphCloud.H"
+#include "sphCheck.H"
+#include "addToRunTimeSelectionTable.H"
+#include "OSspecific.H"
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(cloudStatistics, 0);
+    addToRunTimeSelectionTable(functionObject, cloudStatistics, dictionary);
+}
+}
+
+
+Foam::functionObjects::cloudStatistics::cloudStatistics
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    mass0_(-1),
+    maxDensityWrite_(0),
+    maxDensityRun_(0),
+    maxMassErrorRun_(0),
+    maxOutsideRun_(0),
+    maxNonFiniteRun_(0),
+    nOutsideWrite_(0),
+    nNonFiniteWrite_(0)
+{
+    read(dict);
+}
+
+
+const Foam::sphCloud*
+Foam::functionObjects::cloudStatistics::findCloud() const
+{
+    const sphCloud* cloudPtr = mesh_.findObject<sphCloud>(cloudName_);
+    if (!cloudPtr)
+    {
+        WarningInFunction
+            << "No sphCloud " << cloudName_ << " registered" << endl;
+    }
+    return cloudPtr;
+}
+
+
+void Foam::functionObjects::cloudStatistics::sweep
+(
+    const sphCloud& cloud,
+    scalar& mass,
+    scalar& maxDensity,
+    label& nOverLimit,
+    label& nNonFinite,
+    label& nOutside
+) const
+{
+    const sphParticles& P = cloud.particles();
+    const scalar rho0 = cloud.parameters().rho0;
+    boundBox bb(mesh_.bounds());
+    bb.inflate(1e-9);   // a particle on a boundary face is inside
+
+    // "Up" is against the largest component of gravity
+    const vector& g = cloud.parameters().g;
+    direction up = 0;
+    for (direction d = 1; d < vector::nComponents; ++d)
+    {
+        if (mag(g[d]) > mag(g[up])) up = d;
+    }
+    const bool skipUp = openTop_ && mag(g) > 0;
+
+    mass = 0;
+    maxDensity = 0;
+    nOverLimit = 0;
+    nNonFinite = 0;
+    nOutside = 0;
+    forAll(P.x, i)
+    {
+        if (P.kind[i] != sphParticles::FLUID) continue;
+        const point& x = P.x[i];
+        mass += P.m[i];
+        if
+        (
+            !std::isfinite(x.x()) || !std::isfinite(x.y())
+         || !std::isfinite(x.z()) || !std::isfinite(P.rho[i])
+         || !std::isfinite(magSqr(P.U[i]))
+        )
+        {
+            ++nNonFinite;
+            continue;
+        }
+        const scalar dev = mag(P.rho[i]/rho0 - 1);
+        maxDensity = max(maxDensity, dev);
+        if (dev > densityLimit_) ++nOverLimit;
+
+        // Spray above an open top has not gone through a wall
+        const bool above =
+            g[up] < 0 ? x[up] > bb.max()[up] : x[up] < bb.min()[up];
+        if (skipUp && above) continue;
+        if (!bb.contains(x)) ++nOutside;
+    }
+}
+
+
+Foam::label Foam::functionObjects::cloudStatistics::countOutsideCells
+(
+    const sphCloud& cloud
+) const
+{
+    const sphParticles& P = cloud.particles();
+    const boundBox& bb = mesh_.bounds();
+    label n = 0;
+    forAll(P.x, i)
+    {
+        if (P.kind[i] != sphParticles::FLUID) continue;
+        if (bb.contains(P.x[i]) && mesh_.findCell(P.x[i]) < 0) ++n;
+    }
+    return n;
+}
+
+
+bool Foam::functionObjects::cloudStatistics::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+    cloudName_ = dict.getOrDefault<word>("cloud", "sphCloud");
+    openTop_ = dict.getOrDefault<bool>("openTop", true);
+    densityLimit_ = sphCheck::inRange<scalar>(dict, "densityLimit", 0, 1, 0.03);
+    return true;
+}
+
+
+bool Foam::functionObjects::cloudStatistics::execute()
+{
+    const sphCloud* cloudPtr = findCloud();
+    if (!cloudPtr) return false;
+
+    scalar mass, maxDensity;
+    label nOverLimit, nNonFinite, nOutside;
+    sweep(*cloudPtr, mass, maxDensity, nOverLimit, nNonFinite, nOutside);
+    if (mass0_ < 0) mass0_ = mass;
+
+    maxDensityWrite_ = max(maxDensityWrite_, maxDensity);
+    maxDensityRun_ = max(maxDensityRun_, maxDensity);
+    maxMassErrorRun_ = max(maxMassErrorRun_, mag(mass/mass0_ - 1));
+    nOutsideWrite_ = max(nOutsideWrite_, nOutside);
+    nNonFiniteWrite_ = max(nNonFiniteWrite_, nNonFinite);
+    return true;
+}
+
+
+bool Foam::functionObjects::cloudStatistics::write()
+{
+    const sphCloud* cloudPtr = findCloud();
+    if (!cloudPtr) return false;
+    const sphCloud& cloud = *cloudPtr;
+
+    scalar mass, maxDensity;
+    label nOverLimit, nNonFinite, nOutside;
+    sweep(cloud, mass, maxDensity, nOverLimit, nNonFinite, nOutside);
+    if (mass0_ < 0) mass0_ = mass;
+    nOutside = max(nOutside, nOutsideWrite_) + countOutsideCells(cloud);
+    nNonFinite = max(nNonFinite, nNonFiniteWrite_);
+    maxDensity = max(maxDensity, maxDensityWrite_);
+
+    maxDensityRun_ = max(maxDensityRun_, maxDensity);
+    maxOutsideRun_ = max(maxOutsideRun_, nOutside);
+    maxNonFiniteRun_ = max(maxNonFiniteRun_, nNonFinite);
+
+    label nFluid = 0;
+    forAll(cloud.particles().kind, i)
+    {
+        if (cloud.particles().kind[i] == sphParticles::FLUID) ++nFluid;
+    }
+
+    if (!file_.valid())
+    {
+        const fileName dir
+        (
+            time_.globalPath()/"postProcessing"/name()
+          / time_.timeName(time_.startTime().value())
+        );
+        mkDir(dir);
+        file_.reset(new OFstream(dir/"cloudStatistics.csv"));
+        file_() << "t,nFluid,massError,maxDensity,nOverLimit,maxSpeed,"
+            "nNonFinite,nOutside"
+            << nl;
+    }
+    file_().precision(8);
+    file_() << time_.value() << ',' << nFluid << ',' << mass/mass0_ - 1 << ','
+        << maxDensity << ',' << nOverLimit << ',' << cloud.maxSpeed() << ','
+        << nNonFinite << ',' << nOutside << endl;
+
+    maxDensityWrite_ = 0;
+    nOutsideWrite_ = 0;
+    nNonFiniteWrite_ = 0;
+    return true;
+}
+
+
+bool Foam::functionObjects::cloudStatistics::end()
+{
+    Info<< type() << ' ' << name() << " over the run: max|rho/rho0-1| "
+        << maxDensityRun_ << ", max relative mass error " << maxMassErrorRun_
+        << ", max fluid particles outside the mesh " << maxOutsideRun_
+        << ", max non-finite " << maxNonFiniteRun_ << endl;
+    return true;
+}

@@ -1,0 +1,115 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::functionObjects::cloudStatistics
+
+Description
+    Health of an sphCloud over a run, checked at every time step and
+    written at every write time: the figures that say whether a long run
+    stayed physical.
+
+        nFluid       fluid particles
+        massError    (fluid mass - initial fluid mass)/initial fluid mass
+        maxDensity   max over fluid particles and over all steps since the
+                     previous write of |rho/rho0 - 1|
+        nOverLimit   fluid particles with |rho/rho0 - 1| > densityLimit
+                     (default 0.03, the paper's incompressibility bound) at
+                     the write time: tells isolated spray from the bulk
+        maxSpeed     max |U| of the fluid at the write time
+        nNonFinite   fluid particles with a non-finite x, U or rho
+        nOutside     fluid particles outside the mesh: outside its bounding
+                     box (every step) or in no cell (at write times).
+                     Particles above the mesh are not counted when
+                     `openTop` is on (splash over an open tank).
+
+    Columns of postProcessing/<name>/<startTime>/cloudStatistics.csv:
+    t, nFluid, massError, maxDensity, nOverLimit, maxSpeed, nNonFinite,
+    nOutside.
+    At the end of the run it prints the extremes over the whole run.
+
+Usage
+    \verbatim
+        statistics
+        {
+            type        cloudStatistics;
+            libs        (sph);
+            writeControl writeTime;     // default: a row every time step
+            cloud       sphCloud;
+            openTop     true;       // default true
+            densityLimit 0.03;      // default 0.03
+        }
+    \endverbatim
+
+SourceFiles
+    cloudStatistics.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_cloudStatistics_H
+#define functionObjects_cloudStatistics_H
+
+#include "fvMeshFunctionObject.H"
+#include "OFstream.H"
+
+namespace Foam
+{
+
+class sphCloud;
+
+namespace functionObjects
+{
+
+class cloudStatistics
+:
+    public fvMeshFunctionObject
+{
+    word cloudName_;
+    bool openTop_;
+    scalar densityLimit_;
+    autoPtr<OFstream> file_;
+
+    scalar mass0_;
+    scalar maxDensityWrite_;
+    scalar maxDensityRun_;
+    scalar maxMassErrorRun_;
+    label maxOutsideRun_;
+    label maxNonFiniteRun_;
+    label nOutsideWrite_;
+    label nNonFiniteWrite_;
+
+    const sphCloud* findCloud() const;
+
+    //- Fluid mass, max density deviation, non-finite and outside-box counts
+    void sweep
+    (
+        const sphCloud& cloud,
+        scalar& mass,
+        scalar& maxDensity,
+        label& nOverLimit,
+        label& nNonFinite,
+        label& nOutside
+    ) const;
+
+    //- Fluid particles inside the bounding box but in no mesh cell
+    label countOutsideCells(const sphCloud& cloud) const;
+
+public:
+
+    TypeName("cloudStatistics");
+
+    cloudStatistics(const word& name, const Time& runTime, const dictionary& dict);
+
+    virtual bool read(const dictionary& dict);
+    virtual bool execute();
+    virtual bool write();
+    virtual bool end();
+};
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+#endif
