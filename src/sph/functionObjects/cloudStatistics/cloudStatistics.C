@@ -32,6 +32,7 @@ Foam::functionObjects::cloudStatistics::cloudStatistics
     mass0_(-1),
     maxDensityWrite_(0),
     maxDensityRun_(0),
+    nOverLimitWrite_(0),
     maxMassErrorRun_(0),
     maxOutsideRun_(0),
     maxNonFiniteRun_(0),
@@ -150,6 +151,7 @@ bool Foam::functionObjects::cloudStatistics::execute()
     if (mass0_ < 0) mass0_ = mass;
 
     maxDensityWrite_ = max(maxDensityWrite_, maxDensity);
+    nOverLimitWrite_ = max(nOverLimitWrite_, nOverLimit);
     maxDensityRun_ = max(maxDensityRun_, maxDensity);
     maxMassErrorRun_ = max(maxMassErrorRun_, mag(mass/mass0_ - 1));
     nOutsideWrite_ = max(nOutsideWrite_, nOutside);
@@ -170,6 +172,7 @@ bool Foam::functionObjects::cloudStatistics::write()
     if (mass0_ < 0) mass0_ = mass;
     nOutside = max(nOutside, nOutsideWrite_) + countOutsideCells(cloud);
     nNonFinite = max(nNonFinite, nNonFiniteWrite_);
+    nOverLimit = max(nOverLimit, nOverLimitWrite_);
     maxDensity = max(maxDensity, maxDensityWrite_);
 
     maxDensityRun_ = max(maxDensityRun_, maxDensity);
@@ -201,6 +204,7 @@ bool Foam::functionObjects::cloudStatistics::write()
         << nNonFinite << ',' << nOutside << endl;
 
     maxDensityWrite_ = 0;
+    nOverLimitWrite_ = 0;
     nOutsideWrite_ = 0;
     nNonFiniteWrite_ = 0;
     return true;

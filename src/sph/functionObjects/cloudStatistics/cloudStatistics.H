@@ -16,9 +16,10 @@ Description
         massError    (fluid mass - initial fluid mass)/initial fluid mass
         maxDensity   max over fluid particles and over all steps since the
                      previous write of |rho/rho0 - 1|
-        nOverLimit   fluid particles with |rho/rho0 - 1| > densityLimit
-                     (default 0.03, the paper's incompressibility bound) at
-                     the write time: tells isolated spray from the bulk
+        nOverLimit   max over the steps since the previous write of the
+                     number of fluid particles with |rho/rho0 - 1| >
+                     densityLimit (default 0.03, the paper's bound): tells
+                     a few particles at an impact from the bulk
         maxSpeed     max |U| of the fluid at the write time
         nNonFinite   fluid particles with a non-finite x, U or rho
         nOutside     fluid particles outside the mesh: outside its bounding
@@ -75,6 +76,7 @@ class cloudStatistics
     scalar mass0_;
     scalar maxDensityWrite_;
     scalar maxDensityRun_;
+    label nOverLimitWrite_;
     scalar maxMassErrorRun_;
     label maxOutsideRun_;
     label maxNonFiniteRun_;
