@@ -10,6 +10,9 @@ License
 #include "sphCheck.H"
 #include "addToRunTimeSelectionTable.H"
 #include "OSspecific.H"
+#include "volFields.H"
+#include "uniformDimensionedFields.H"
+#include "ListListOps.H"
 
 namespace Foam
 {
@@ -42,6 +45,7 @@ bool Foam::functionObjects::damBreakGauges::read(const dictionary& dict)
     wall_ = dict.getOrDefault<scalar>("wall", 0);
     floor_ = dict.getOrDefault<scalar>("floor", 0);
     band_ = sphCheck::positive<scalar>(dict, "band", 2);
+    fieldName_ = dict.getOrDefault<word>("field", word::null);
     return true;
 }
 
@@ -52,7 +56,11 @@ bool Foam::functionObjects::damBreakGauges::execute()
 }
 
 
-bool Foam::functionObjects::damBreakGauges::write()
+bool Foam::functionObjects::damBreakGauges::fromCloud
+(
+    scalar& front,
+    scalar& top
+) const
 {
     const sphCloud* cloudPtr = mesh_.findObject<sphCloud>(cloudName_);
     if (!cloudPtr)
@@ -62,17 +70,152 @@ bool Foam::functionObjects::damBreakGauges::write()
         return false;
     }
     const sphParticles& P = cloudPtr->particles();
-    const sphParameters& par = cloudPtr->parameters();
-    const scalar dx = par.dx;
+    const scalar dx = cloudPtr->parameters().dx;
     const scalar band = band_*dx;
 
-    scalar front = wall_, top = floor_;
+    front = wall_;
+    top = floor_;
     forAll(P.x, i)
     {
         if (P.kind[i] != sphParticles::FLUID) continue;
         const point& x = P.x[i];
         if (x.y() - floor_ < band) front = max(front, x.x() + 0.5*dx);
         if (x.x() - wall_ < band) top = max(top, x.y() + 0.5*dx);
+    }
+    return true;
+}
+
+
+Foam::scalar Foam::functionObjects::damBreakGauges::crossing
+(
+    List<vector>& row,
+    const scalar start
+)
+{
+    // Gathered from all processors: order by position along the row
+    Foam::sort
+    (
+        row,
+        [](const vector& a, const vector& b) { return a.x() < b.x(); }
+    );
+
+    label k = -1;
+    forAll(row, i)
+    {
+        if (row[i].y() >= 0.5) k = i;
+    }
+    if (k < 0) return start;
+
+    const scalar sk = row[k].x(), ak = row[k].y();
+    if (k == row.size() - 1)
+    {
+        // Wet to the end: the outer face of the last cell
+        const scalar prev = k > 0 ? row[k - 1].x() : start;
+        return sk + 0.5*(sk - prev);
+    }
+    const scalar s1 = row[k + 1].x(), a1 = row[k + 1].y();
+    return sk + (ak - 0.5)/max(ak - a1, SMALL)*(s1 - sk);
+}
+
+
+bool Foam::functionObjects::damBreakGauges::fromField
+(
+    scalar& front,
+    scalar& top
+) const
+{
+    // Registered by the solver or sphToMesh; read it in postProcess
+    tmp<volScalarField> talpha;
+    if (mesh_.foundObject<volScalarField>(fieldName_))
+    {
+        talpha.cref(mesh_.lookupObject<volScalarField>(fieldName_));
+    }
+    else
+    {
+        IOobject io
+        (
+            fieldName_, time_.timeName(), mesh_,
+            IOobject::MUST_READ, IOobject::NO_WRITE, false
+        );
+        if (!io.typeHeaderOk<volScalarField>(false))
+        {
+            WarningInFunction
+                << "No field " << fieldName_ << " registered or in "
+                << time_.timeName() << endl;
+            return false;
+        }
+        talpha = tmp<volScalarField>::New(io, mesh_);
+    }
+    const scalarField& alpha = talpha().primitiveField();
+    const volVectorField& C = mesh_.C();
+
+    // Centres of the first cell layer: below 1.5 x the lowest centre
+    scalar dyMin = GREAT, dxMin = GREAT;
+    forAll(alpha, i)
+    {
+        dyMin = min(dyMin, C[i].y() - floor_);
+        dxMin = min(dxMin, C[i].x() - wall_);
+    }
+    reduce(dyMin, minOp<scalar>());
+    reduce(dxMin, minOp<scalar>());
+
+    List<List<vector>> rows(Pstream::nProcs()), cols(Pstream::nProcs());
+    DynamicList<vector> row, col;
+    forAll(alpha, i)
+    {
+        if (C[i].y() - floor_ < 1.5*dyMin) row.append(vector(C[i].x(), alpha[i], 0));
+        if (C[i].x() - wall_ < 1.5*dxMin) col.append(vector(C[i].y(), alpha[i], 0));
+    }
+    rows[Pstream::myProcNo()] = row;
+    cols[Pstream::myProcNo()] = col;
+    Pstream::gatherList(rows);
+    Pstream::gatherList(cols);
+
+    List<vector> allRow(ListListOps::combine<List<vector>>(rows, accessOp<List<vector>>()));
+    List<vector> allCol(ListListOps::combine<List<vector>>(cols, accessOp<List<vector>>()));
+    front = crossing(allRow, wall_);
+    top = crossing(allCol, floor_);
+    return true;
+}
+
+
+Foam::scalar Foam::functionObjects::damBreakGauges::magG() const
+{
+    const sphCloud* cloudPtr = mesh_.findObject<sphCloud>(cloudName_);
+    if (cloudPtr)
+    {
+        return mag(cloudPtr->parameters().g);
+    }
+    if (mesh_.foundObject<uniformDimensionedVectorField>("g"))
+    {
+        return mag(mesh_.lookupObject<uniformDimensionedVectorField>("g").value());
+    }
+    const uniformDimensionedVectorField g
+    (
+        IOobject
+        (
+            "g", time_.constant(), mesh_,
+            IOobject::MUST_READ, IOobject::NO_WRITE, false
+        )
+    );
+    return mag(g.value());
+}
+
+
+bool Foam::functionObjects::damBreakGauges::write()
+{
+    scalar front = wall_, top = floor_;
+    const bool ok =
+        fieldName_.empty() ? fromCloud(front, top) : fromField(front, top);
+    if (!ok)
+    {
+        return false;
+    }
+    const scalar t = time_.value();
+    const scalar T = t*Foam::sqrt(2*magG()/a_);
+    if (!Pstream::master())
+    {
+        return true;
     }
 
     if (!file_.valid())
@@ -86,8 +229,6 @@ bool Foam::functionObjects::damBreakGauges::write()
         file_() << "t,T,Z_a,H_2a" << nl;
     }
 
-    const scalar t = time_.value();
-    const scalar T = t*Foam::sqrt(2*mag(par.g)/a_);
     file_().precision(8);
     file_() << t << ',' << T << ',' << (front - wall_)/a_ << ','
             << (top - floor_)/(2*a_) << endl;

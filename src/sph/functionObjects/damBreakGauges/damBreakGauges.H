@@ -8,15 +8,26 @@ Class
     Foam::functionObjects::damBreakGauges
 
 Description
-    Dam-break observables of an sphCloud at every write, in the
-    non-dimensional form of Martin & Moyce (1952):
+    Dam-break observables in the non-dimensional form of Martin & Moyce
+    (1952), from an sphCloud or, with `field`, from a volume fraction on
+    the mesh (interFoam's alpha.water, sphToMesh's alpha.sph):
 
         T    = t sqrt(2 g / a)
-        Z/a  = (furthest fluid particle along the floor - wall)/a, measured
-               over particles within `band` of the floor, plus dx/2 (a
-               particle stands for a cell of width dx)
-        H/2a = (highest fluid particle within `band` of the wall - floor)/(2a),
-               plus dx/2
+        Z/a  = (front - wall)/a
+        H/2a = (top - floor)/(2a)
+
+    Particles: front = furthest fluid particle within `band` of the floor,
+    top = highest fluid particle within `band` of the wall, both plus dx/2
+    (a particle stands for a cell of width dx).
+
+    Field: along the bottom row of cells (centres within the first cell
+    layer above the floor) front is the last alpha = 0.5 crossing,
+    interpolated linearly between the cell centres on either side of it;
+    top likewise up the column of cells next to the wall. A row that is
+    wet up to its last cell gives that cell's outer face. The rows are
+    gathered over processors, so it runs in parallel (interFoam -parallel)
+    and in postProcess, which reads the field when it is not registered.
+    g comes from constant/g.
 
     Written to postProcessing/<name>/<startTime>/damBreak.csv with columns
     t, T, Z_a, H_2a.
@@ -35,6 +46,7 @@ Usage
                 wall        0;         // x of the wall behind the column
                 floor       0;         // y of the floor
                 band        2;         // in particle spacings, default 2
+                // field    alpha.water;  // volume fraction instead of cloud
             }
         }
     \endverbatim
@@ -64,7 +76,20 @@ class damBreakGauges
     scalar wall_;
     scalar floor_;
     scalar band_;
+    word fieldName_;
     autoPtr<OFstream> file_;
+
+    //- front and top from the particles of the cloud; false if none
+    bool fromCloud(scalar& front, scalar& top) const;
+
+    //- front and top from the volume fraction field; false if none
+    bool fromField(scalar& front, scalar& top) const;
+
+    //- Last 0.5 crossing along a row of (position, alpha) pairs
+    static scalar crossing(List<vector>& row, const scalar start);
+
+    //- |g| from the registry or constant/g
+    scalar magG() const;
 
 public:
 
