@@ -66,28 +66,26 @@ void Foam::sphMeshInterpolations::MLS::coefficients
         }
     }
 
-    fallback = true;
-    if (S > VSMALL)
+    // No fluid in the support: nothing to fit, not a fallback
+    fallback = false;
+    shepard(S, c0, c);
+    if (S <= VSMALL) return;
+
+    const Eigen::SelfAdjointEigenSolver<Mat> eig(M, Eigen::EigenvaluesOnly);
+    const Vec& lambda = eig.eigenvalues();
+    if (lambda(0) > minRcond_*lambda(n - 1))
     {
-        const Eigen::SelfAdjointEigenSolver<Mat> eig(M, Eigen::EigenvaluesOnly);
-        const Vec& lambda = eig.eigenvalues();
-        if (lambda(0) > minRcond_*lambda(n - 1))
+        Vec e0 = Vec::Zero(n);
+        e0(0) = 1;
+        const Vec col = M.ldlt().solve(e0);
+        c0 = col(0);
+        for (label a = 0; a < nD; ++a)
         {
-            Vec e0 = Vec::Zero(n);
-            e0(0) = 1;
-            const Vec col = M.ldlt().solve(e0);
-            c0 = col(0);
-            c = Zero;
-            for (label a = 0; a < nD; ++a)
-            {
-                c[dirs[a]] = col(a + 1);
-            }
-            fallback = false;
+            c[dirs[a]] = col(a + 1);
         }
     }
-
-    if (fallback)
+    else
     {
-        shepard(S, c0, c);
+        fallback = true;
     }
 }
