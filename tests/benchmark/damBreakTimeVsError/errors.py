@@ -97,11 +97,11 @@ def main():
                 continue
             faster = [s for s in sph if s['wall'] < i['wall']]
             lower = [s for s in sph if s['rms_height'] < i['rms_height']]
-            msg = '%s cores: interFoam %s (%.1f s, RMS H/(2a) %.4f) is NOT beaten:' % (
+            msg = '%s cores: interFoam %s (%.1f s, RMS H/(2a) %.4f) is NOT beaten' % (
                 cores, i['resolution'], i['wall'], i['rms_height'])
             if faster:
                 f = min(faster, key=lambda s: s['rms_height'])
-                msg += ' best sphFoam in less time %s (%.1f s) has %.4f (%.0f %% higher)' % (
+                msg += '; best sphFoam in less time %s (%.1f s) has %.4f (%.0f %% higher)' % (
                     f['resolution'], f['wall'], f['rms_height'],
                     100*(f['rms_height']/i['rms_height'] - 1))
             if lower:
@@ -109,7 +109,7 @@ def main():
                 msg += '; the fastest sphFoam with a lower error, %s, takes %.1f s (%.1fx)' % (
                     l['resolution'], l['wall'], l['wall']/i['wall'])
             if not faster and not lower:
-                msg += ' no sphFoam run is faster or more accurate'
+                msg += ': no sphFoam run is faster or more accurate'
             lines.append(msg)
     text = '\n'.join(lines)
     print(text)
