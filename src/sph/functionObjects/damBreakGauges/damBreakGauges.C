@@ -159,20 +159,23 @@ bool Foam::functionObjects::damBreakGauges::fromField
     reduce(dyMin, minOp<scalar>());
     reduce(dxMin, minOp<scalar>());
 
-    List<List<vector>> rows(Pstream::nProcs()), cols(Pstream::nProcs());
+    // (position along the row, alpha, 0) of each cell of the row/column
+    typedef List<vector> rowType;
+    List<rowType> rows(Pstream::nProcs()), cols(Pstream::nProcs());
     DynamicList<vector> row, col;
     forAll(alpha, i)
     {
-        if (C[i].y() - floor_ < 1.5*dyMin) row.append(vector(C[i].x(), alpha[i], 0));
-        if (C[i].x() - wall_ < 1.5*dxMin) col.append(vector(C[i].y(), alpha[i], 0));
+        const point& c = C[i];
+        if (c.y() - floor_ < 1.5*dyMin) row.append(vector(c.x(), alpha[i], 0));
+        if (c.x() - wall_ < 1.5*dxMin) col.append(vector(c.y(), alpha[i], 0));
     }
     rows[Pstream::myProcNo()] = row;
     cols[Pstream::myProcNo()] = col;
     Pstream::gatherList(rows);
     Pstream::gatherList(cols);
 
-    List<vector> allRow(ListListOps::combine<List<vector>>(rows, accessOp<List<vector>>()));
-    List<vector> allCol(ListListOps::combine<List<vector>>(cols, accessOp<List<vector>>()));
+    rowType allRow(ListListOps::combine<rowType>(rows, accessOp<rowType>()));
+    rowType allCol(ListListOps::combine<rowType>(cols, accessOp<rowType>()));
     front = crossing(allRow, wall_);
     top = crossing(allCol, floor_);
     return true;
@@ -188,7 +191,10 @@ Foam::scalar Foam::functionObjects::damBreakGauges::magG() const
     }
     if (mesh_.foundObject<uniformDimensionedVectorField>("g"))
     {
-        return mag(mesh_.lookupObject<uniformDimensionedVectorField>("g").value());
+        return mag
+        (
+            mesh_.lookupObject<uniformDimensionedVectorField>("g").value()
+        );
     }
     const uniformDimensionedVectorField g
     (

@@ -27,9 +27,9 @@ Description
 
         L1 = sum_c |alpha.sph - alpha_ref| V_c / sum_c V_c
 
-    (0 = identical, 1 = the fluids share no cell; twice the non-overlapping
-    water area over the tank area in 2D is at most 2 x water/tank) is
-    printed and appended to postProcessing/<name>/<time>/L1.csv (t, L1).
+    (0 = identical; two disjoint bodies of water filling fractions f1 and
+    f2 of the mesh give f1 + f2) is printed and appended to
+    postProcessing/<name>/<time>/L1.csv (t, L1).
 
 Usage
     In system/controlDict:
@@ -44,7 +44,7 @@ Usage
                 method          MLS;            // Shepard | MLS
                 MLSCoeffs       { minRcond 1e-3; }
                 wallCorrection  yes;
-                reference       "../interFoam"; // optional, relative to the case
+                reference       "../interFoam"; // optional, from the case
                 referenceField  alpha.water;    // default alpha.water
                 writeControl    writeTime;
             }
