@@ -229,6 +229,12 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
         particleGenerator::fluidHeight(particles_, g_, params_.dx);
     eos_ = equationOfState::New(dict_, params_);
 
+    motion_ = wallMotion::New(mesh, dict_);
+    if (motion_)
+    {
+        motion_->initialise(particles_, time().value(), !restart);
+    }
+
     if (!restart)
     {
         particleGenerator::hydrostatic
@@ -256,7 +262,8 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
 
     Info<< "sphCloud " << name() << ": " << particles_.size() << " particles ("
         << particles_.count(sphParticles::FLUID) << " fluid, "
-        << particles_.count(sphParticles::WALL) << " wall), "
+        << particles_.count(sphParticles::WALL) << " wall, "
+        << particles_.count(sphParticles::MOVING_WALL) << " moving wall), "
         << params_.nDim << "D, dx " << params_.dx << ", h " << params_.h
         << ", kernel " << params_.kernel << ", c0 " << params_.c0
         << ", " << sphParticles::bytesPerParticle() + 14*sizeof(scalar) + 2*sizeof(label)
@@ -314,10 +321,23 @@ void Foam::sphCloud::evolve()
         evaluate();
     }
 
+    // Moving walls at each stage time of the integrator and at the end
+    const scalar dt = time().deltaTValue();
+    const scalar t0 = time().value() - dt;
     integrator_->advance
     (
-        particles_, rates_, [this]() { evaluate(); }, time().deltaTValue()
+        particles_, rates_,
+        [this, t0](const scalar tau)
+        {
+            if (motion_) motion_->move(particles_, t0 + tau);
+            evaluate();
+        },
+        dt
     );
+    if (motion_)
+    {
+        motion_->move(particles_, time().value());
+    }
     ratesCurrent_ = false;
     ++nSteps_;
 

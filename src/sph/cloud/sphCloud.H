@@ -31,6 +31,7 @@ Usage
         smoothingRatio   1.3;               // h/dx, 1 to 3
         kernel           cubicSpline;
         walls            { patches (leftWall rightWall lowerWall); layers 4; }
+                                            // + motion { <patch> {...} } (wallMotion)
         fluid            { source setFieldsDict; }
         reorderInterval  20;                // steps between sorts by cell
         maxDensityVariation 0.2;            // divergence stop, |rho/rho0-1|
@@ -56,6 +57,7 @@ SourceFiles
 #include "equationOfState.H"
 #include "sphInteraction.H"
 #include "sphTimeIntegration.H"
+#include "wallMotion.H"
 
 namespace Foam
 {
@@ -80,6 +82,7 @@ class sphCloud
     autoPtr<sphTimeIntegration> integrator_;
     autoPtr<linkedCellList> search_;
     autoPtr<vtpSeriesWriter> vtp_;
+    autoPtr<wallMotion> motion_;
 
     vector g_;
     label wallLayers_;
@@ -126,6 +129,9 @@ public:
         const sphKernel& kernel() const { return *kernel_; }
         const equationOfState& eos() const { return *eos_; }
         const IOdictionary& dict() const { return dict_; }
+
+        //- Prescribed wall motion, null when every wall is fixed
+        const wallMotion* motion() const { return motion_.get(); }
         label nSteps() const { return nSteps_; }
 
     // Evolution

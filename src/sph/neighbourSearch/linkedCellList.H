@@ -106,6 +106,16 @@ public:
         Func&& f
     ) const;
 
+    //- Call f(j, p - x_j, r2) for every particle j within the radius of
+    //  the point p (probes, gauges)
+    template<class Func>
+    inline void forEachNear
+    (
+        const point& p,
+        const UList<point>& x,
+        Func&& f
+    ) const;
+
     //- All neighbour pairs of i by brute force, for testing
     static labelList bruteForce
     (
@@ -149,6 +159,42 @@ inline void Foam::linkedCellList::forEachNeighbour
                 if (r2 < radius2_ && j != i)
                 {
                     f(j, rij, r2);
+                }
+            }
+        }
+    }
+}
+
+template<class Func>
+inline void Foam::linkedCellList::forEachNear
+(
+    const point& p,
+    const UList<point>& x,
+    Func&& f
+) const
+{
+    const Vector<label> c = cellIndex(p);
+    const label x0 = c.x() > 0 ? c.x() - 1 : 0;
+    const label x1 = c.x() < n_.x() - 1 ? c.x() + 1 : c.x();
+    const label y0 = c.y() > 0 ? c.y() - 1 : 0;
+    const label y1 = c.y() < n_.y() - 1 ? c.y() + 1 : c.y();
+    const label z0 = c.z() > 0 ? c.z() - 1 : 0;
+    const label z1 = c.z() < n_.z() - 1 ? c.z() + 1 : c.z();
+
+    for (label cz = z0; cz <= z1; ++cz)
+    {
+        for (label cy = y0; cy <= y1; ++cy)
+        {
+            const label row = n_.x()*(cy + n_.y()*cz);
+            const label kEnd = cellStart_[row + x1 + 1];
+            for (label k = cellStart_[row + x0]; k < kEnd; ++k)
+            {
+                const label j = order_[k];
+                const vector rpj = p - x[j];
+                const scalar r2 = magSqr(rpj);
+                if (r2 < radius2_)
+                {
+                    f(j, rpj, r2);
                 }
             }
         }

@@ -22,7 +22,7 @@ void Foam::sphTimeIntegrations::predictorCorrector::advance
 (
     sphParticles& P,
     sphRates& R,
-    const std::function<void()>& evaluate,
+    const std::function<void(const scalar)>& evaluate,
     const scalar dt
 )
 {
@@ -30,7 +30,7 @@ void Foam::sphTimeIntegrations::predictorCorrector::advance
     const scalar hdt = 0.5*dt;
     halfStep(P, R, dt);
 
-    evaluate();
+    evaluate(hdt);
 
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)

@@ -52,7 +52,7 @@ public:
     (
         sphParticles& P,
         sphRates& R,
-        const std::function<void()>& evaluate,
+        const std::function<void(const scalar)>& evaluate,
         const scalar dt
     );
 };

@@ -17,8 +17,10 @@ Description
     nests the viscous limit inside the force limit; they are separate
     limits in the sources.)
 
-    Fluid particles are integrated; fixed wall particles only evolve their
-    density (dynamic boundaries) and are never moved.
+    Fluid particles are integrated; wall particles only evolve their
+    density (dynamic boundaries). The integrators never move walls: the
+    rates are evaluated through a callback given the stage time, which
+    places moving walls (wallMotion) there first.
 
 Usage
     \verbatim
@@ -91,12 +93,13 @@ public:
     virtual ~sphTimeIntegration() = default;
 
     //- Advance by dt. R holds the rates at the start of the step on entry;
-    //  evaluate() refreshes R from the current particle state.
+    //  evaluate(tau) refreshes R from the current particle state at the
+    //  stage time t + tau (moving walls are placed at that time first).
     virtual void advance
     (
         sphParticles& P,
         sphRates& R,
-        const std::function<void()>& evaluate,
+        const std::function<void(const scalar)>& evaluate,
         const scalar dt
     ) = 0;
 };

@@ -1,0 +1,172 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+\*---------------------------------------------------------------------------*/
+
+#include "sphSampling.H"
+#include "sphCheck.H"
+#include "OSspecific.H"
+
+const Foam::Enum<Foam::sphSampling::interpolationType>
+Foam::sphSampling::interpolationNames
+({
+    { interpolationType::SHEPARD, "shepard" },
+    { interpolationType::LINEAR, "linear" },
+});
+
+
+namespace
+{
+    Foam::boundBox searchBounds(const Foam::sphCloud& c)
+    {
+        using namespace Foam;
+        const fvMesh& mesh = refCast<const fvMesh>(c.db());
+        boundBox bb(mesh.points(), false);
+        bb.add(boundBox(c.particles().x, false));
+        bb.inflate(1e-6);
+        return bb;
+    }
+}
+
+
+Foam::sphSampling::sphSampling(const sphCloud& cloud)
+:
+    cloud_(cloud),
+    search_
+    (
+        searchBounds(cloud),
+        cloud.kernel().radius(),
+        refCast<const fvMesh>(cloud.db()).solutionD()
+    ),
+    emptyDir_(Zero)
+{
+    search_.build(cloud.particles().x);
+    const Vector<label>& sol = refCast<const fvMesh>(cloud.db()).solutionD();
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (sol[d] < 0) emptyDir_[d] = 1;
+    }
+}
+
+
+const Foam::sphCloud* Foam::sphSampling::findCloud
+(
+    const fvMesh& mesh,
+    const word& name
+)
+{
+    const sphCloud* c = mesh.findObject<sphCloud>(name);
+    if (!c)
+    {
+        WarningInFunction << "No sphCloud " << name << " registered" << endl;
+    }
+    return c;
+}
+
+
+Foam::autoPtr<Foam::OFstream> Foam::sphSampling::newCsv
+(
+    const Time& runTime,
+    const word& name,
+    const word& file
+)
+{
+    const fileName dir(runTime.globalPath()/"postProcessing"/name/runTime.timeName());
+    mkDir(dir);
+    autoPtr<OFstream> os(new OFstream(dir/file));
+    os().precision(8);
+    return os;
+}
+
+
+Foam::sphSampling::interpolationType Foam::sphSampling::readInterpolation
+(
+    const dictionary& dict
+)
+{
+    return interpolationNames
+    [
+        sphCheck::oneOf
+        (
+            dict, "interpolation", interpolationNames.sortedToc(), "linear"
+        )
+    ];
+}
+
+
+Foam::scalar Foam::sphSampling::fluidFraction(const point& x) const
+{
+    const sphParticles& P = cloud_.particles();
+    const sphKernel& W = cloud_.kernel();
+    scalar phi = 0;
+    search_.forEachNear
+    (
+        x, P.x,
+        [&](const label b, const vector&, const scalar r2)
+        {
+            if (P.kind[b] == sphParticles::FLUID)
+            {
+                phi += P.m[b]/P.rho[b]*W.W(Foam::sqrt(r2));
+            }
+        }
+    );
+    return phi;
+}
+
+
+Foam::scalar Foam::sphSampling::pressure
+(
+    const point& x,
+    const interpolationType type
+) const
+{
+    const sphParticles& P = cloud_.particles();
+    const sphKernel& W = cloud_.kernel();
+    const equationOfState& eos = cloud_.eos();
+
+    // Weighted sums about x: weight, weight*p, weight*r, second moments
+    scalar sw = 0, swp = 0;
+    vector swr = Zero, swrp = Zero;
+    symmTensor swrr = Zero;
+    search_.forEachNear
+    (
+        x, P.x,
+        [&](const label b, const vector& rxb, const scalar r2)
+        {
+            if (P.kind[b] != sphParticles::FLUID) return;
+            const scalar w = P.m[b]/P.rho[b]*W.W(Foam::sqrt(r2));
+            const scalar pb = eos.p(P.rho[b]);
+            const vector r = -rxb;
+            sw += w;
+            swp += w*pb;
+            swr += w*r;
+            swrp += (w*pb)*r;
+            swrr += w*sqr(r);
+        }
+    );
+    if (!(sw > 0))
+    {
+        return 0;
+    }
+
+    const scalar pbar = swp/sw;
+    if (type == SHEPARD)
+    {
+        return pbar;
+    }
+
+    // Central moments, scaled by h^2 to be O(1); the empty direction of a
+    // 2D case gets a unit entry so that C is invertible there
+    const scalar h2 = sqr(cloud_.kernel().h());
+    const vector rbar = swr/sw;
+    const symmTensor C = (swrr/sw - sqr(rbar))/h2 + sqr(emptyDir_);
+    const vector b = (swrp/sw - pbar*rbar)/h2;
+    if (det(C) < 1e-4)
+    {
+        return pbar;
+    }
+    const vector g = inv(C) & b;
+    return pbar - (g & rbar);
+}

@@ -1,0 +1,84 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::functionObjects::waveGauges
+
+Description
+    Free-surface elevation of an sphCloud at gauge positions.
+
+    Along the vertical line (along -g) from each gauge point the kernel
+    fluid fraction phi(y) = sum_b V_b W (sphSampling) is sampled every
+    `resolution` dx; the surface is the highest height where phi falls
+    through 0.5, interpolated linearly between the samples around it. For
+    a lattice of spacing dx, phi = 0.5 lies dx/2 above the top particles:
+    where the fluid's own volume ends. Splashes above the column count
+    (highest crossing). No crossing (a dry gauge): the gauge point's height.
+
+    Written to postProcessing/<name>/<startTime>/waveGauges.csv: columns
+    t, then the elevation above `datum` of each gauge (eta_0, eta_1, ...),
+    the gauge positions in the header comments.
+
+Usage
+    In system/controlDict:
+    \verbatim
+        gauges
+        {
+            type            waveGauges;
+            libs            (sph);
+            cloud           sphCloud;
+            points          ((0.1 0 0) (0.25 0 0));   // bottom of each line
+            height          1.0;        // line length along -g
+            datum           0.4;        // elevation reference (still water)
+            resolution      0.25;       // sample spacing in dx, default 0.25
+            writeControl    runTime;
+            writeInterval   0.01;
+        }
+    \endverbatim
+
+SourceFiles
+    waveGauges.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_waveGauges_H
+#define functionObjects_waveGauges_H
+
+#include "fvMeshFunctionObject.H"
+#include "OFstream.H"
+#include "pointField.H"
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+class waveGauges
+:
+    public fvMeshFunctionObject
+{
+    word cloudName_;
+    pointField points_;
+    scalar height_;
+    scalar datum_;
+    scalar resolution_;
+    autoPtr<OFstream> file_;
+
+public:
+
+    TypeName("waveGauges");
+
+    waveGauges(const word& name, const Time& runTime, const dictionary& dict);
+
+    virtual bool read(const dictionary& dict);
+    virtual bool execute();
+    virtual bool write();
+};
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+#endif

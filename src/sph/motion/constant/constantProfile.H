@@ -1,0 +1,48 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::motionProfiles::constant
+
+Description
+    A constant s (Function1 types constant, zero, one): derivative 0.
+
+SourceFiles
+    constantProfile.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef motionProfiles_constant_H
+#define motionProfiles_constant_H
+
+#include "motionProfile.H"
+
+namespace Foam
+{
+namespace motionProfiles
+{
+
+class constant
+:
+    public motionProfile
+{
+    scalar value_;
+
+public:
+
+    TypeName("constant");
+
+    constant(const word& entryName, const dictionary& dict);
+
+    virtual scalar value(const scalar) const { return value_; }
+
+    virtual scalar derivative(const scalar) const { return 0; }
+};
+
+} // End namespace motionProfiles
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,56 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::motionProfiles::polynomial
+
+Description
+    OpenFOAM's polynomial Function1, s = sum_i c_i t^e_i (real exponents),
+    with ds/dt = sum_i c_i e_i t^(e_i - 1).
+
+Usage
+    \verbatim
+        displacement polynomial ((0.1 2) (-0.01 3));   // (coefficient exponent)
+    \endverbatim
+
+SourceFiles
+    polynomialProfile.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef motionProfiles_polynomial_H
+#define motionProfiles_polynomial_H
+
+#include "motionProfile.H"
+#include "Tuple2.H"
+#include "List.H"
+
+namespace Foam
+{
+namespace motionProfiles
+{
+
+class polynomial
+:
+    public motionProfile
+{
+    List<Tuple2<scalar, scalar>> coeffs_;
+
+public:
+
+    TypeName("polynomial");
+
+    polynomial(const word& entryName, const dictionary& dict);
+
+    virtual scalar value(const scalar t) const;
+
+    virtual scalar derivative(const scalar t) const;
+};
+
+} // End namespace motionProfiles
+} // End namespace Foam
+
+#endif
