@@ -355,6 +355,7 @@ Foam::label Foam::particleGenerator::walls
     }
 
     pointHash placed(dx_, 0.5*dx_);
+    pointHash clearance(dx_, 0.9*dx_);
     const label n0 = particles.size();
     vector eDir(Zero);
     if (emptyDir_ >= 0) eDir[emptyDir_] = 1;
@@ -443,6 +444,7 @@ Foam::label Foam::particleGenerator::walls
             if (findCell(p) >= 0 || placed.near(p)) continue;
 
             placed.insert(p);
+            clearance.insert(p);
             particles.append(p, Zero, rho0, m, sphParticles::WALL, patchIds[pi]);
             ++added;
         }
@@ -450,7 +452,34 @@ Foam::label Foam::particleGenerator::walls
             << layers << " layers" << endl;
     }
 
-    return particles.size() - n0;
+    // An inclined wall cuts the fluid lattice: fluid closer than 0.9 dx to
+    // a wall particle would start deep in the wall's repulsion. Aligned
+    // walls keep their fluid at exactly dx.
+    labelList keep(particles.size());
+    label nKeep = 0, nDropped = 0;
+    forAll(particles.x, i)
+    {
+        if
+        (
+            i < n0 && particles.kind[i] == sphParticles::FLUID
+         && clearance.near(particles.x[i])
+        )
+        {
+            ++nDropped;
+            continue;
+        }
+        keep[nKeep++] = i;
+    }
+    if (nDropped)
+    {
+        keep.setSize(nKeep);
+        particles.reorder(keep);
+        particles.setSize(nKeep);
+        Info<< "    " << nDropped << " fluid particles closer than 0.9 dx"
+            << " to a wall particle removed" << endl;
+    }
+
+    return particles.size() - (n0 - nDropped);
 }
 
 

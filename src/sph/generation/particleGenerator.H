@@ -18,7 +18,9 @@ Description
       patch (inclined walls get straight rows, not staircases). A patch edge
       shared with another selected patch is extended by the layer depth so
       corners are closed; points inside the mesh and duplicates of corner
-      points already placed are dropped.
+      points already placed are dropped. Fluid particles closer than
+      0.9 dx to a wall particle (where an inclined wall cuts the fluid
+      lattice) are removed.
     - Hydrostatic density (the paper's eq. 13, any equation of state): each
       particle gets p = rho0 |g| d, d its depth below the local free surface
       of its fluid column, and rho = eos.rho(p).

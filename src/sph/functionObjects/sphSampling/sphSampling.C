@@ -73,7 +73,11 @@ Foam::autoPtr<Foam::OFstream> Foam::sphSampling::newCsv
     const word& file
 )
 {
-    const fileName dir(runTime.globalPath()/"postProcessing"/name/runTime.timeName());
+    const fileName dir
+    (
+        runTime.globalPath()/"postProcessing"/name
+       /runTime.timeName(runTime.startTime().value())
+    );
     mkDir(dir);
     autoPtr<OFstream> os(new OFstream(dir/file));
     os().precision(8);

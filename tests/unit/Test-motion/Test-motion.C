@@ -1,0 +1,157 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+Application
+    Test-motion
+
+Description
+    Wall motion profiles (Function1 syntax) and their exact derivatives:
+    - table: value = OpenFOAM's Function1, derivative = segment slope, 0
+      outside the table (clamp) and periodic with outOfBounds repeat
+    - polynomial: value and derivative against the analytic expressions
+    - sine: value = OpenFOAM's Function1; derivative = analytic
+      A 2 pi f cos(2 pi f (t - t0)); with a table amplitude (a ramp) the
+      product rule against a central difference of the value
+    - constant: derivative 0
+    - an unsupported type (square) is a FatalIOError listing the supported
+
+\*---------------------------------------------------------------------------*/
+
+#include "motionProfile.H"
+#include "Function1.H"
+#include "IStringStream.H"
+#include "mathematicalConstants.H"
+#include "sphTest.H"
+
+using namespace Foam;
+
+dictionary dictOf(const char* text)
+{
+    IStringStream is(text);
+    return dictionary(is);
+}
+
+
+int main()
+{
+    const scalar twoPi = constant::mathematical::twoPi;
+
+    // Table: piecewise linear
+    {
+        const dictionary d(dictOf("s table ((0 0) (1 0.1) (3 -0.1));"));
+        autoPtr<motionProfile> s(motionProfile::New("s", d));
+        autoPtr<Function1<scalar>> f(Function1<scalar>::New("s", d));
+        for (const scalar t : {0.0, 0.3, 0.99, 1.0, 1.7, 2.999})
+        {
+            SPH_CHECK_CLOSE(s->value(t), f->value(t), 1e-14);
+        }
+        SPH_CHECK_CLOSE(s->derivative(0.5), 0.1, 1e-14);
+        SPH_CHECK_CLOSE(s->derivative(1.0), -0.1, 1e-14);
+        SPH_CHECK_CLOSE(s->derivative(2.5), -0.1, 1e-14);
+        SPH_CHECK_CLOSE(s->derivative(3.5), 0, 1e-14);
+        SPH_CHECK_CLOSE(s->derivative(-1), 0, 1e-14);
+
+        const dictionary r
+        (
+            dictOf("s table ((0 0) (1 0.1) (3 -0.1)); outOfBounds repeat;")
+        );
+        autoPtr<motionProfile> sr(motionProfile::New("s", r));
+        SPH_CHECK_CLOSE(sr->derivative(3.5), 0.1, 1e-12);
+        SPH_CHECK_CLOSE(sr->derivative(5.5), -0.1, 1e-12);
+    }
+
+    // Polynomial
+    {
+        const dictionary d(dictOf("s polynomial ((0.1 2) (-0.01 3) (0.5 0));"));
+        autoPtr<motionProfile> s(motionProfile::New("s", d));
+        for (const scalar t : {0.0, 0.5, 1.3, 2.0})
+        {
+            SPH_CHECK_CLOSE(s->value(t), 0.1*t*t - 0.01*t*t*t + 0.5, 1e-14);
+            SPH_CHECK_CLOSE(s->derivative(t), 0.2*t - 0.03*t*t, 1e-14);
+        }
+    }
+
+    // Sine: v1912's own value, analytic derivative
+    {
+        const dictionary d
+        (
+            dictOf
+            (
+                "s sine; sCoeffs { amplitude 0.05; frequency 1.2; t0 0.2;"
+                " scale 1; level 0.05; }"
+            )
+        );
+        autoPtr<motionProfile> s(motionProfile::New("s", d));
+        autoPtr<Function1<scalar>> f(Function1<scalar>::New("s", d));
+        for (const scalar t : {0.0, 0.2, 0.41, 1.0, 2.3})
+        {
+            SPH_CHECK_CLOSE(s->value(t), f->value(t), 1e-14);
+            SPH_CHECK_CLOSE
+            (
+                s->derivative(t),
+                0.05*twoPi*1.2*Foam::cos(twoPi*1.2*(t - 0.2)), 1e-13
+            );
+        }
+        // Piston from rest: amplitude = level = S/2, t0 = T/4
+        const dictionary p
+        (
+            dictOf
+            (
+                "s sine; sCoeffs { amplitude 0.04; level 0.04; frequency 1.25;"
+                " t0 0.2; }"
+            )
+        );
+        autoPtr<motionProfile> sp(motionProfile::New("s", p));
+        SPH_CHECK_CLOSE(sp->value(0), 0, 1e-15);
+        SPH_CHECK_CLOSE(sp->derivative(0), 0, 1e-15);
+
+        // Ramped amplitude: product rule against a central difference
+        const dictionary r
+        (
+            dictOf
+            (
+                "s sine; sCoeffs { amplitude table ((0 0) (2 0.1));"
+                " frequency 0.8; }"
+            )
+        );
+        autoPtr<motionProfile> sr(motionProfile::New("s", r));
+        const scalar e = 1e-6;
+        for (const scalar t : {0.3, 0.77, 1.5})
+        {
+            SPH_CHECK_CLOSE
+            (
+                sr->derivative(t),
+                (sr->value(t + e) - sr->value(t - e))/(2*e), 1e-7
+            );
+        }
+    }
+
+    // Constant
+    {
+        const dictionary d(dictOf("s 0.3;"));
+        autoPtr<motionProfile> s(motionProfile::New("s", d));
+        SPH_CHECK_CLOSE(s->value(1), 0.3, 1e-15);
+        SPH_CHECK_CLOSE(s->derivative(1), 0, 1e-15);
+    }
+
+    // Unsupported type
+    {
+        const dictionary d(dictOf("s square; sCoeffs { amplitude 1; frequency 1; }"));
+        FatalIOError.throwExceptions();
+        bool threw = false;
+        try
+        {
+            motionProfile::New("s", d);
+        }
+        catch (const Foam::IOerror& err)
+        {
+            threw = true;
+            const std::string msg(err.message());
+            SPH_CHECK(msg.find("Unsupported Function1 type square") != std::string::npos);
+            SPH_CHECK(msg.find("polynomial") != std::string::npos);
+        }
+        SPH_CHECK(threw);
+    }
+
+    return sphTest::summary("Test-motion");
+}
