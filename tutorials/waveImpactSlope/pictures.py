@@ -52,7 +52,7 @@ wd.ColorArrayName = [None, "None"]
 wd.AmbientColor = wd.DiffuseColor = [0.5, 0.5, 0.5]
 
 # Vectors on a subset of the fluid particles, length 0.02 m per m/s
-mask = MaskPoints(Input=fluid, OnRatio=4, GenerateVertices=0,
+mask = MaskPoints(Input=fluid, OnRatio=8, GenerateVertices=0,
                   MaximumNumberofPoints=100000)
 glyph = Glyph(Input=mask, GlyphType='Arrow')
 glyph.OrientationArray = ['POINTS', 'U']

@@ -12,6 +12,7 @@ License
 const Foam::Enum<Foam::sphSampling::interpolationType>
 Foam::sphSampling::interpolationNames
 ({
+    { interpolationType::MOMENTUM, "momentum" },
     { interpolationType::SHEPARD, "shepard" },
     { interpolationType::LINEAR, "linear" },
 });
@@ -94,7 +95,7 @@ Foam::sphSampling::interpolationType Foam::sphSampling::readInterpolation
     [
         sphCheck::oneOf
         (
-            dict, "interpolation", interpolationNames.sortedToc(), "linear"
+            dict, "interpolation", interpolationNames.sortedToc(), "momentum"
         )
     ];
 }
@@ -122,6 +123,17 @@ Foam::scalar Foam::sphSampling::fluidFraction(const point& x) const
 
 Foam::scalar Foam::sphSampling::pressure
 (
+    const point& x,
+    const interpolationType type
+) const
+{
+    return pressure(x, x, type);
+}
+
+
+Foam::scalar Foam::sphSampling::pressure
+(
+    const point& at,
     const point& x,
     const interpolationType type
 ) const
@@ -156,7 +168,7 @@ Foam::scalar Foam::sphSampling::pressure
     }
 
     const scalar pbar = swp/sw;
-    if (type == SHEPARD)
+    if (type != LINEAR)
     {
         return pbar;
     }
@@ -172,5 +184,42 @@ Foam::scalar Foam::sphSampling::pressure
         return pbar;
     }
     const vector g = inv(C) & b;
-    return pbar - (g & rbar);
+    return pbar + (g & (at - x - rbar));
+}
+
+
+Foam::scalar Foam::sphSampling::wallPressure
+(
+    const point& xw,
+    const vector& n,
+    const scalar offset,
+    const interpolationType type,
+    const vector& aw
+) const
+{
+    const point xs = xw - offset*n;
+    if (type != MOMENTUM)
+    {
+        return pressure(xw, xs, type);
+    }
+
+    // Each particle's pressure carried to the wall point by the momentum
+    // balance normal to the wall, dp = rho (g - a_w).(x_w - x_b)
+    const sphParticles& P = cloud_.particles();
+    const sphKernel& W = cloud_.kernel();
+    const equationOfState& eos = cloud_.eos();
+    const vector ga = cloud_.parameters().g - aw;
+    scalar sw = 0, swp = 0;
+    search_.forEachNear
+    (
+        xs, P.x,
+        [&](const label b, const vector&, const scalar r2)
+        {
+            if (P.kind[b] != sphParticles::FLUID) return;
+            const scalar w = P.m[b]/P.rho[b]*W.W(Foam::sqrt(r2));
+            sw += w;
+            swp += w*(eos.p(P.rho[b]) + P.rho[b]*(ga & (xw - P.x[b])));
+        }
+    );
+    return sw > 0 ? swp/sw : 0;
 }

@@ -19,18 +19,31 @@ Description
         pressure, shepard:
             p(x) = sum_b p_b V_b W / sum_b V_b W
 
-        pressure, linear (first-order moving least squares, default):
+        pressure, linear (first-order moving least squares):
             p(x) = pbar - g . rbar,  with the weighted means pbar, rbar of
             p_b and r_b = x_b - x and the least-squares gradient
             g = C^-1 sum_b w_b (r_b - rbar)(p_b - pbar),
             C = sum_b w_b (r_b - rbar)(r_b - rbar), w_b = V_b W
 
-    At a point on a wall the fluid lies on one side only: Shepard's
-    average then stands for the fluid about 0.4 h inside, and reads low by
-    rho g times the vertical part of that offset (3 % of the mean wall
-    pressure at H/20 on a 15 degree slope). The linear fit removes that
-    first-order bias exactly for a hydrostatic field; it falls back to
-    Shepard where too few particles span the support (C singular).
+    Wall pressure at a wall point xw of outward normal n: the fluid next to
+    dynamic boundary particles is noisy and over-compressed (within about
+    dx of the wall particles, several hundred Pa above the bulk in a still
+    tank), and a support centred on the wall sees only that layer, on one
+    side. So the support is centred `offset` inside, xs = xw - offset n
+    (the kernel radius by default: the support then lies in the fluid), and
+
+        momentum (default; Adami et al. 2012's wall pressure):
+            p(xw) = sum_b [p_b + rho_b (g - a_w).(xw - x_b)] w_b / sum_b w_b,
+            w_b = V_b W(|xs - x_b|): each particle's pressure carried to
+            the wall by the momentum balance normal to it (exact for
+            hydrostatics, a_w the wall's acceleration)
+        linear:   the fit about xs extrapolated to xw (sensitive to the
+                  near-wall layer through the fitted gradient)
+        shepard:  the average about xs, no correction (reads low by
+                  rho g times the vertical part of the offset at rest)
+
+    The fit falls back to Shepard where too few particles span the
+    support (C singular). A point with no fluid in its support reads 0.
 
 SourceFiles
     sphSampling.C
@@ -54,7 +67,7 @@ class sphSampling
 
 public:
 
-    enum interpolationType { SHEPARD, LINEAR };
+    enum interpolationType { MOMENTUM, SHEPARD, LINEAR };
 
     static const Enum<interpolationType> interpolationNames;
 
@@ -71,7 +84,7 @@ public:
         const word& file
     );
 
-    //- Interpolation type from keyword 'interpolation' (default linear)
+    //- Interpolation type from keyword 'interpolation' (default momentum)
     static interpolationType readInterpolation(const dictionary& dict);
 
     //- sum_b V_b W over fluid particles
@@ -79,6 +92,28 @@ public:
 
     //- Kernel-interpolated fluid pressure at x (0 with no fluid near)
     scalar pressure(const point& x, const interpolationType type) const;
+
+    //- Pressure fitted over the support about x, evaluated at `at`
+    //  (linear: extrapolated along the fitted gradient; shepard: p at x)
+    scalar pressure
+    (
+        const point& at,
+        const point& x,
+        const interpolationType type
+    ) const;
+
+    //- Wall pressure at a point xw on a wall of outward normal n: fitted
+    //  about xw - offset n (offset >= the kernel radius keeps the support
+    //  in the fluid, clear of the near-wall particle layer)
+    //  aw: acceleration of the wall (momentum)
+    scalar wallPressure
+    (
+        const point& xw,
+        const vector& n,
+        const scalar offset,
+        const interpolationType type,
+        const vector& aw = Zero
+    ) const;
 };
 
 } // End namespace Foam

@@ -138,6 +138,7 @@ bool Foam::functionObjects::wallForces::read(const dictionary& dict)
     patchNames_ = dict.get<wordList>("patches");
     spacing_ = sphCheck::inRange<scalar>(dict, "spacing", 0.1, 10, 1);
     interpolation_ = sphSampling::readInterpolation(dict);
+    offset_ = sphCheck::inRange<scalar>(dict, "offset", 0, 10, -1);
     points_.clear();
     return true;
 }
@@ -161,6 +162,9 @@ bool Foam::functionObjects::wallForces::write()
     const sphSampling sampling(*cloudPtr);
     const wallMotion* motion = cloudPtr->motion();
     const auto type = sphSampling::interpolationType(interpolation_);
+    const scalar offset =
+        offset_ < 0
+      ? cloudPtr->kernel().radius() : offset_*cloudPtr->kernel().h();
 
     if (!file_.valid())
     {
@@ -180,11 +184,17 @@ bool Foam::functionObjects::wallForces::write()
     {
         const label m = motion ? motion->motionIndex(patchIds_[pi]) : -1;
         const vector shift = m >= 0 ? motion->displacement(m) : Zero;
+        const vector aw =
+            m >= 0 ? motion->acceleration(m, time_.value()) : vector(Zero);
 
         scalar F = 0;
         forAll(points_[pi], i)
         {
-            F += sampling.pressure(points_[pi][i] + shift, type)*areas_[pi][i];
+            F +=
+                sampling.wallPressure
+                (
+                    points_[pi][i] + shift, normals_[pi], offset, type, aw
+                )*areas_[pi][i];
         }
         const vector Fv = F*normals_[pi];
         file_() << ',' << Fv.x() << ',' << Fv.y() << ',' << Fv.z();

@@ -17,8 +17,8 @@ Description
     x_i the centres of a lattice of spacing about `spacing` dx on the patch
     (segments of the patch's in-plane extent in 2D, squares in 3D) and A_i
     their lengths (2D: force per unit width, N/m) or areas (3D, N). p is
-    the wall pressure of wallPressureProbes (sphSampling, `linear` by
-    default): dry points read 0. Points of a moving patch move with it. In
+    the wall pressure of wallPressureProbes (sphSampling::wallPressure,
+    about `offset` h inside, `momentum` by default): dry points read 0. Points of a moving patch move with it. In
     3D the lattice spans the patch's bounding rectangle and keeps the
     points just inside the mesh, so a non-rectangular patch is followed to
     within a spacing.
@@ -36,7 +36,8 @@ Usage
             cloud           sphCloud;
             patches         (slope piston);
             spacing         1;          // in dx, default 1
-            interpolation   linear;     // linear | shepard
+            interpolation   momentum;   // momentum | linear | shepard
+            offset          2;          // in h, default the kernel radius
             writeControl    runTime;
             writeInterval   0.005;
         }
@@ -68,6 +69,7 @@ class wallForces
     wordList patchNames_;
     scalar spacing_;
     label interpolation_;
+    scalar offset_;
 
     //- Per patch: mesh patch id, sample points, their areas, outward normal
     labelList patchIds_;

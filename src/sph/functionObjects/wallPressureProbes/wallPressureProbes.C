@@ -7,6 +7,8 @@ License
 
 #include "wallPressureProbes.H"
 #include "sphSampling.H"
+#include "sphCheck.H"
+#include "wallPolyPatch.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -16,6 +18,63 @@ namespace functionObjects
     defineTypeNameAndDebug(wallPressureProbes, 0);
     addToRunTimeSelectionTable(functionObject, wallPressureProbes, dictionary);
 }
+}
+
+
+void Foam::functionObjects::wallPressureProbes::findNormals()
+{
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    labelList ids;
+    if (patchNames_.empty())
+    {
+        forAll(pbm, patchi)
+        {
+            if (isA<wallPolyPatch>(pbm[patchi])) ids.append(patchi);
+        }
+    }
+    else
+    {
+        for (const word& name : patchNames_)
+        {
+            const label id = pbm.findPatchID(name);
+            if (id < 0)
+            {
+                FatalErrorInFunction
+                    << "Unknown patch " << name << " for keyword 'patches'"
+                    << " of function object " << this->name() << nl
+                    << "    patches of the mesh: " << pbm.names()
+                    << exit(FatalError);
+            }
+            ids.append(id);
+        }
+    }
+
+    normals_.setSize(probes_.size());
+    patchOf_.setSize(probes_.size(), -1);
+    forAll(probes_, i)
+    {
+        scalar d2 = GREAT;
+        for (const label id : ids)
+        {
+            const polyPatch& pp = pbm[id];
+            forAll(pp, facei)
+            {
+                const scalar d = magSqr(pp.faceCentres()[facei] - probes_[i]);
+                if (d < d2)
+                {
+                    d2 = d;
+                    normals_[i] = pp.faceNormals()[facei];
+                    patchOf_[i] = id;
+                }
+            }
+        }
+        if (patchOf_[i] < 0)
+        {
+            FatalErrorInFunction
+                << "No wall patch for the probes of function object "
+                << name() << exit(FatalError);
+        }
+    }
 }
 
 
@@ -44,6 +103,9 @@ bool Foam::functionObjects::wallPressureProbes::read(const dictionary& dict)
             << exit(FatalIOError);
     }
     interpolation_ = sphSampling::readInterpolation(dict);
+    patchNames_ = dict.getOrDefault<wordList>("patches", wordList());
+    offset_ = sphCheck::inRange<scalar>(dict, "offset", 0, 10, -1);
+    normals_.clear();
     return true;
 }
 
@@ -59,6 +121,13 @@ bool Foam::functionObjects::wallPressureProbes::write()
     const sphCloud* cloudPtr = sphSampling::findCloud(mesh_, cloudName_);
     if (!cloudPtr) return false;
     const sphSampling sampling(*cloudPtr);
+    if (normals_.empty())
+    {
+        findNormals();
+    }
+    const scalar h = cloudPtr->kernel().h();
+    const scalar offset = offset_ < 0 ? cloudPtr->kernel().radius() : offset_*h;
+    const wallMotion* motion = cloudPtr->motion();
 
     if (!file_.valid())
     {
@@ -66,7 +135,8 @@ bool Foam::functionObjects::wallPressureProbes::write()
         file_() << "# wall pressure (Pa), "
                 << sphSampling::interpolationNames
                    [sphSampling::interpolationType(interpolation_)]
-                << " kernel interpolation of the fluid particles" << nl;
+                << " kernel interpolation of the fluid particles about "
+                << offset << " inside the wall" << nl;
         forAll(probes_, i)
         {
             file_() << "# p_" << i << " at " << probes_[i] << nl;
@@ -80,12 +150,17 @@ bool Foam::functionObjects::wallPressureProbes::write()
     }
 
     file_() << time_.value();
-    for (const point& x : probes_)
+    forAll(probes_, i)
     {
+        const label m = motion ? motion->motionIndex(patchOf_[i]) : -1;
+        const vector shift = m >= 0 ? motion->displacement(m) : Zero;
+        const vector aw =
+            m >= 0 ? motion->acceleration(m, time_.value()) : vector(Zero);
         file_() << ','
-            << sampling.pressure
+            << sampling.wallPressure
                (
-                   x, sphSampling::interpolationType(interpolation_)
+                   probes_[i] + shift, normals_[i], offset,
+                   sphSampling::interpolationType(interpolation_), aw
                );
     }
     file_() << endl;

@@ -9,9 +9,13 @@ Class
 
 Description
     Fluid pressure of an sphCloud at points on the walls, kernel-interpolated
-    from the fluid particles (sphSampling: `linear`, the default, or
-    `shepard`). A probe with no fluid particle within the kernel support
-    (a dry wall) reads 0.
+    from the fluid particles about the point `offset` h inside along the
+    normal of the nearest wall face (sphSampling::wallPressure: by default
+    `momentum`, each particle's pressure carried to the wall by the normal
+    momentum balance; or `linear`, `shepard`). The offset defaults to the
+    kernel radius.
+    A probe with no fluid particle within the support (a dry wall) reads
+    0. A probe whose nearest face is on a moving patch moves with it.
 
     Written to postProcessing/<name>/<startTime>/wallPressure.csv: columns
     t, p_0, p_1, ... (Pa, gauge pressure of the equation of state), the probe
@@ -26,7 +30,9 @@ Usage
             libs            (sph);
             cloud           sphCloud;
             probes          ((0.5 0.05 0) (0.52 0.1 0));
-            interpolation   linear;     // linear | shepard
+            interpolation   momentum;   // momentum | linear | shepard
+            offset          2;          // in h, default the kernel radius
+            patches         (slope);    // for the normals, default all walls
             writeControl    runTime;
             writeInterval   0.005;
         }
@@ -55,7 +61,15 @@ class wallPressureProbes
 {
     word cloudName_;
     pointField probes_;
+    wordList patchNames_;
     label interpolation_;
+    scalar offset_;
+
+    //- Outward normal and patch of the nearest wall face of each probe
+    List<vector> normals_;
+    labelList patchOf_;
+
+    void findNormals();
     autoPtr<OFstream> file_;
 
 public:

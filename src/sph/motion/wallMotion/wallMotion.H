@@ -127,6 +127,16 @@ public:
     {
         return displacement_[i].derivative(t);
     }
+
+    //- Acceleration of moving patch index i: a central difference of the
+    //  exact velocity, for measurements (wall pressure), not the motion
+    vector acceleration(const label i, const scalar t) const
+    {
+        const scalar e = 1e-6;
+        return
+            (derivative(i, t + e) - derivative(i, t - e))/(2*e)
+           *direction_[i];
+    }
 };
 
 } // End namespace Foam
