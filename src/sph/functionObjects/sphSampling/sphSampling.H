@@ -1,0 +1,121 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::sphSampling
+
+Description
+    Kernel interpolation of an sphCloud's fluid particles at arbitrary
+    points, for the measuring function objects. Built at a write from the
+    current positions (its own linked-cell grid, one kernel radius per
+    cell: a query visits 9 cells in 2D, 27 in 3D). Only fluid particles
+    contribute; V_b = m_b/rho_b and p_b = p(rho_b) of the current density.
+
+        fluid fraction   phi(x) = sum_b V_b W(|x - x_b|)
+
+        pressure, shepard:
+            p(x) = sum_b p_b V_b W / sum_b V_b W
+
+        pressure, linear (first-order moving least squares):
+            p(x) = pbar - g . rbar,  with the weighted means pbar, rbar of
+            p_b and r_b = x_b - x and the least-squares gradient
+            g = C^-1 sum_b w_b (r_b - rbar)(p_b - pbar),
+            C = sum_b w_b (r_b - rbar)(r_b - rbar), w_b = V_b W
+
+    Wall pressure at a wall point xw of outward normal n: the fluid next to
+    dynamic boundary particles is noisy and over-compressed (within about
+    dx of the wall particles, several hundred Pa above the bulk in a still
+    tank), and a support centred on the wall sees only that layer, on one
+    side. So the support is centred `offset` inside, xs = xw - offset n
+    (the kernel radius by default: the support then lies in the fluid), and
+
+        momentum (default; Adami et al. 2012's wall pressure):
+            p(xw) = sum_b [p_b + rho_b (g - a_w).(xw - x_b)] w_b / sum_b w_b,
+            w_b = V_b W(|xs - x_b|): each particle's pressure carried to
+            the wall by the momentum balance normal to it (exact for
+            hydrostatics, a_w the wall's acceleration)
+        linear:   the fit about xs extrapolated to xw (sensitive to the
+                  near-wall layer through the fitted gradient)
+        shepard:  the average about xs, no correction (reads low by
+                  rho g times the vertical part of the offset at rest)
+
+    The fit falls back to Shepard where too few particles span the
+    support (C singular). A point with no fluid in its support reads 0.
+
+SourceFiles
+    sphSampling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphSampling_H
+#define sphSampling_H
+
+#include "sphCloud.H"
+#include "OFstream.H"
+
+namespace Foam
+{
+
+class sphSampling
+{
+    const sphCloud& cloud_;
+    linkedCellList search_;
+    vector emptyDir_;
+
+public:
+
+    enum interpolationType { MOMENTUM, SHEPARD, LINEAR };
+
+    static const Enum<interpolationType> interpolationNames;
+
+    explicit sphSampling(const sphCloud& cloud);
+
+    //- The registered cloud; warns and returns null when there is none
+    static const sphCloud* findCloud(const fvMesh& mesh, const word& name);
+
+    //- CSV file postProcessing/<name>/<startTime>/<file>
+    static autoPtr<OFstream> newCsv
+    (
+        const Time& runTime,
+        const word& name,
+        const word& file
+    );
+
+    //- Interpolation type from keyword 'interpolation' (default momentum)
+    static interpolationType readInterpolation(const dictionary& dict);
+
+    //- sum_b V_b W over fluid particles
+    scalar fluidFraction(const point& x) const;
+
+    //- Kernel-interpolated fluid pressure at x (0 with no fluid near)
+    scalar pressure(const point& x, const interpolationType type) const;
+
+    //- Pressure fitted over the support about x, evaluated at `at`
+    //  (linear: extrapolated along the fitted gradient; shepard: p at x)
+    scalar pressure
+    (
+        const point& at,
+        const point& x,
+        const interpolationType type
+    ) const;
+
+    //- Wall pressure at a point xw on a wall of outward normal n: fitted
+    //  about xw - offset n (offset >= the kernel radius keeps the support
+    //  in the fluid, clear of the near-wall particle layer)
+    //  aw: acceleration of the wall (momentum)
+    scalar wallPressure
+    (
+        const point& xw,
+        const vector& n,
+        const scalar offset,
+        const interpolationType type,
+        const vector& aw = Zero
+    ) const;
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,94 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::functionObjects::wallPressureProbes
+
+Description
+    Fluid pressure of an sphCloud at points on the walls, kernel-interpolated
+    from the fluid particles about the point `offset` h inside along the
+    normal of the nearest wall face (sphSampling::wallPressure: by default
+    `momentum`, each particle's pressure carried to the wall by the normal
+    momentum balance; or `linear`, `shepard`). The offset defaults to the
+    kernel radius.
+    A probe with no fluid particle within the support (a dry wall) reads
+    0. A probe whose nearest face is on a moving patch moves with it.
+
+    Written to postProcessing/<name>/<startTime>/wallPressure.csv: columns
+    t, p_0, p_1, ... (Pa, gauge pressure of the equation of state), the probe
+    positions in the header comments.
+
+Usage
+    In system/controlDict:
+    \verbatim
+        wallPressure
+        {
+            type            wallPressureProbes;
+            libs            (sph);
+            cloud           sphCloud;
+            probes          ((0.5 0.05 0) (0.52 0.1 0));
+            interpolation   momentum;   // momentum | linear | shepard
+            offset          2;          // in h, default the kernel radius
+            patches         (slope);    // for the normals, default all walls
+            writeControl    runTime;
+            writeInterval   0.005;
+        }
+    \endverbatim
+
+SourceFiles
+    wallPressureProbes.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_wallPressureProbes_H
+#define functionObjects_wallPressureProbes_H
+
+#include "fvMeshFunctionObject.H"
+#include "OFstream.H"
+#include "pointField.H"
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+class wallPressureProbes
+:
+    public fvMeshFunctionObject
+{
+    word cloudName_;
+    pointField probes_;
+    wordList patchNames_;
+    label interpolation_;
+    scalar offset_;
+
+    //- Outward normal and patch of the nearest wall face of each probe
+    List<vector> normals_;
+    labelList patchOf_;
+
+    void findNormals();
+    autoPtr<OFstream> file_;
+
+public:
+
+    TypeName("wallPressureProbes");
+
+    wallPressureProbes
+    (
+        const word& name,
+        const Time& runTime,
+        const dictionary& dict
+    );
+
+    virtual bool read(const dictionary& dict);
+    virtual bool execute();
+    virtual bool write();
+};
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+#endif
