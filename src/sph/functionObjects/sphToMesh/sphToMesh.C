@@ -112,6 +112,13 @@ Foam::functionObjects::sphToMesh::sphToMesh
     fvMeshFunctionObject(name, runTime, dict)
 {
     read(dict);
+
+    // The solver's time loop calls write() from the first step on: the
+    // start time (the initial column) is done here
+    if (mesh_.foundObject<sphCloud>(cloudName_))
+    {
+        write();
+    }
 }
 
 

@@ -8,8 +8,8 @@ Class
     Foam::functionObjects::sphToMesh
 
 Description
-    Interpolates an sphCloud onto the cells of the background mesh and
-    writes the volume fields
+    Interpolates an sphCloud onto the cells of the background mesh at each
+    write and writes the volume fields
 
         alpha.sph   volume fraction of the SPH fluid (see sphMeshInterpolation)
         U.sph       velocity
@@ -17,9 +17,11 @@ Description
                     surface, Pa)
 
     into the time directory, so probes, sample, isoSurface, foamToVTK and
-    ParaView treat them like any finite-volume result. The fields stay
-    registered, so function objects listed after this one (damBreakGauges
-    with field alpha.sph) see the current values.
+    ParaView treat them like any finite-volume result. The start time is
+    done on construction (the solver's loop runs function objects from the
+    first step on). The fields stay registered, so function objects listed
+    after this one (damBreakGauges with field alpha.sph) see the current
+    values.
 
     With a reference case (an interFoam run of the same mesh), at every
     write whose time directory also exists there, the L1 difference of the
