@@ -225,8 +225,11 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
             << exit(FatalIOError);
     }
 
-    params_.fluidHeight =
-        particleGenerator::fluidHeight(particles_, g_, params_.dx);
+    if (!(restart && params_.fluidHeight > 0))
+    {
+        params_.fluidHeight =
+            particleGenerator::fluidHeight(particles_, g_, params_.dx);
+    }
     eos_ = equationOfState::New(dict_, params_);
 
     motion_ = wallMotion::New(mesh, dict_);

@@ -9,7 +9,8 @@ Description
 
         <time>/lagrangian/<name>/positions    (x y z) celli, v1706 format
         <time>/lagrangian/<name>/U, rho, p, mass, kind, patch, origId, origProcId
-        <time>/uniform/lagrangian/<name>/cloudProperties  (geometry positions)
+        <time>/uniform/lagrangian/<name>/cloudProperties  (geometry positions,
+                                                 initial fluidHeight)
 
     Positions are written from the particle coordinates directly, so a
     binary write and read back are bit-identical (ascii keeps
@@ -121,6 +122,20 @@ bool Foam::sphCloud::readParticles()
     particles_.patch = patch;
     particles_.origId = origId;
     particles_.p = Zero;
+
+    // The initial fluid height sets c0 and the wall force: keep it, not the
+    // height of the fluid now, so that a restart continues the same run
+    IOobject propsIO
+    (
+        "cloudProperties", time().timeName(),
+        "uniform"/cloud::prefix/name(), db(),
+        IOobject::MUST_READ, IOobject::NO_WRITE, false
+    );
+    if (propsIO.typeHeaderOk<IOdictionary>(false))
+    {
+        const IOdictionary props(propsIO);
+        params_.fluidHeight = props.getOrDefault<scalar>("fluidHeight", 0);
+    }
     return true;
 }
 
@@ -161,6 +176,7 @@ bool Foam::sphCloud::writeObject
         )
     );
     props.add("geometry", word("positions"));
+    props.add("fluidHeight", params_.fluidHeight);
     props.subDictOrAdd("processor0").add("particleCount", n);
     props.regIOobject::writeObject(IOstream::ASCII, ver, cmp, true);
 

@@ -41,13 +41,19 @@ Foam::sphSampling::sphSampling(const sphCloud& cloud)
         cloud.kernel().radius(),
         refCast<const fvMesh>(cloud.db()).solutionD()
     ),
-    emptyDir_(Zero)
+    emptyDir_(Zero),
+    midPlane_(0)
 {
     search_.build(cloud.particles().x);
-    const Vector<label>& sol = refCast<const fvMesh>(cloud.db()).solutionD();
+    const fvMesh& mesh = refCast<const fvMesh>(cloud.db());
+    const Vector<label>& sol = mesh.solutionD();
     for (direction d = 0; d < 3; ++d)
     {
-        if (sol[d] < 0) emptyDir_[d] = 1;
+        if (sol[d] < 0)
+        {
+            emptyDir_[d] = 1;
+            midPlane_ = 0.5*(mesh.bounds().min()[d] + mesh.bounds().max()[d]);
+        }
     }
 }
 
@@ -101,8 +107,9 @@ Foam::sphSampling::interpolationType Foam::sphSampling::readInterpolation
 }
 
 
-Foam::scalar Foam::sphSampling::fluidFraction(const point& x) const
+Foam::scalar Foam::sphSampling::fluidFraction(const point& x0) const
 {
+    const point x(onPlane(x0));
     const sphParticles& P = cloud_.particles();
     const sphKernel& W = cloud_.kernel();
     scalar phi = 0;
@@ -133,11 +140,12 @@ Foam::scalar Foam::sphSampling::pressure
 
 Foam::scalar Foam::sphSampling::pressure
 (
-    const point& at,
-    const point& x,
+    const point& at0,
+    const point& x0,
     const interpolationType type
 ) const
 {
+    const point at(onPlane(at0)), x(onPlane(x0));
     const sphParticles& P = cloud_.particles();
     const sphKernel& W = cloud_.kernel();
     const equationOfState& eos = cloud_.eos();
@@ -197,7 +205,7 @@ Foam::scalar Foam::sphSampling::wallPressure
     const vector& aw
 ) const
 {
-    const point xs = xw - offset*n;
+    const point xs = onPlane(xw - offset*n);
     if (type != MOMENTUM)
     {
         return pressure(xw, xs, type);
@@ -218,7 +226,7 @@ Foam::scalar Foam::sphSampling::wallPressure
             if (P.kind[b] != sphParticles::FLUID) return;
             const scalar w = P.m[b]/P.rho[b]*W.W(Foam::sqrt(r2));
             sw += w;
-            swp += w*(eos.p(P.rho[b]) + P.rho[b]*(ga & (xw - P.x[b])));
+            swp += w*(eos.p(P.rho[b]) + P.rho[b]*(ga & (onPlane(xw) - P.x[b])));
         }
     );
     return sw > 0 ? swp/sw : 0;

@@ -64,6 +64,13 @@ class sphSampling
     const sphCloud& cloud_;
     linkedCellList search_;
     vector emptyDir_;
+    scalar midPlane_;
+
+    //- A 2D case's particles lie on the mid-plane: so must the queries
+    point onPlane(const point& x) const
+    {
+        return x + (midPlane_ - (x & emptyDir_))*emptyDir_;
+    }
 
 public:
 
