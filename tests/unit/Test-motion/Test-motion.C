@@ -7,7 +7,8 @@ Application
 Description
     Wall motion profiles (Function1 syntax) and their exact derivatives:
     - table: value = OpenFOAM's Function1, derivative = segment slope, 0
-      outside the table (clamp) and periodic with outOfBounds repeat
+      outside the table (clamp) and periodic with outOfBounds repeat;
+      csvFile and tableFile read from files give the same slopes
     - polynomial: value and derivative against the analytic expressions
     - sine: value = OpenFOAM's Function1; derivative = analytic
       A 2 pi f cos(2 pi f (t - t0)); with a table amplitude (a ramp) the
@@ -20,6 +21,8 @@ Description
 #include "motionProfile.H"
 #include "Function1.H"
 #include "IStringStream.H"
+#include "OFstream.H"
+#include "OSspecific.H"
 #include "mathematicalConstants.H"
 #include "sphTest.H"
 
@@ -58,6 +61,43 @@ int main()
         autoPtr<motionProfile> sr(motionProfile::New("s", r));
         SPH_CHECK_CLOSE(sr->derivative(3.5), 0.1, 1e-12);
         SPH_CHECK_CLOSE(sr->derivative(5.5), -0.1, 1e-12);
+    }
+
+    // csvFile and tableFile: the same segment slopes, read from files
+    {
+        const fileName csv("Test-motion-piston.csv");
+        {
+            OFstream os(csv);
+            os << "t,s" << nl << "0,0" << nl << "1,0.1" << nl << "3,-0.1" << nl;
+        }
+        const fileName dat("Test-motion-piston.dat");
+        {
+            OFstream os(dat);
+            os << "((0 0) (1 0.1) (3 -0.1))" << nl;
+        }
+        const dictionary dc
+        (
+            dictOf
+            (
+                "s csvFile; sCoeffs { nHeaderLine 1; refColumn 0;"
+                " componentColumns (1); separator \",\"; mergeSeparators no;"
+                " file \"Test-motion-piston.csv\"; }"
+            )
+        );
+        const dictionary dt
+        (
+            dictOf("s tableFile; sCoeffs { file \"Test-motion-piston.dat\"; }")
+        );
+        for (const dictionary* d : {&dc, &dt})
+        {
+            autoPtr<motionProfile> s(motionProfile::New("s", *d));
+            SPH_CHECK_CLOSE(s->value(2.0), 0, 1e-14);
+            SPH_CHECK_CLOSE(s->derivative(0.5), 0.1, 1e-14);
+            SPH_CHECK_CLOSE(s->derivative(2.5), -0.1, 1e-14);
+            SPH_CHECK_CLOSE(s->derivative(3.5), 0, 1e-14);
+        }
+        rm(csv);
+        rm(dat);
     }
 
     // Polynomial
