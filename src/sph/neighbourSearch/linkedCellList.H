@@ -134,36 +134,16 @@ inline void Foam::linkedCellList::forEachNeighbour
     Func&& f
 ) const
 {
-    const point& xi = x[i];
-    const Vector<label> c = cellIndex(xi);
-
-    const label x0 = c.x() > 0 ? c.x() - 1 : 0;
-    const label x1 = c.x() < n_.x() - 1 ? c.x() + 1 : c.x();
-    const label y0 = c.y() > 0 ? c.y() - 1 : 0;
-    const label y1 = c.y() < n_.y() - 1 ? c.y() + 1 : c.y();
-    const label z0 = c.z() > 0 ? c.z() - 1 : 0;
-    const label z1 = c.z() < n_.z() - 1 ? c.z() + 1 : c.z();
-
-    for (label cz = z0; cz <= z1; ++cz)
-    {
-        for (label cy = y0; cy <= y1; ++cy)
+    forEachNear
+    (
+        x[i], x,
+        [i, &f](const label j, const vector& rij, const scalar r2)
         {
-            // Cells x0..x1 of one row are contiguous in order_
-            const label row = n_.x()*(cy + n_.y()*cz);
-            const label kEnd = cellStart_[row + x1 + 1];
-            for (label k = cellStart_[row + x0]; k < kEnd; ++k)
-            {
-                const label j = order_[k];
-                const vector rij = xi - x[j];
-                const scalar r2 = magSqr(rij);
-                if (r2 < radius2_ && j != i)
-                {
-                    f(j, rij, r2);
-                }
-            }
+            if (j != i) f(j, rij, r2);
         }
-    }
+    );
 }
+
 
 template<class Func>
 inline void Foam::linkedCellList::forEachNear
@@ -186,6 +166,7 @@ inline void Foam::linkedCellList::forEachNear
     {
         for (label cy = y0; cy <= y1; ++cy)
         {
+            // Cells x0..x1 of one row are contiguous in order_
             const label row = n_.x()*(cy + n_.y()*cz);
             const label kEnd = cellStart_[row + x1 + 1];
             for (label k = cellStart_[row + x0]; k < kEnd; ++k)

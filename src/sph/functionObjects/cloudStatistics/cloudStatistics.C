@@ -9,7 +9,7 @@ License
 #include "sphCloud.H"
 #include "sphCheck.H"
 #include "addToRunTimeSelectionTable.H"
-#include "OSspecific.H"
+#include "sphSampling.H"
 
 namespace Foam
 {
@@ -29,6 +29,8 @@ Foam::functionObjects::cloudStatistics::cloudStatistics
 )
 :
     fvMeshFunctionObject(name, runTime, dict),
+    sweepIndex_(-1),
+    mass_(0),
     mass0_(-1),
     maxDensityWrite_(0),
     maxDensityRun_(0),
@@ -40,19 +42,6 @@ Foam::functionObjects::cloudStatistics::cloudStatistics
     nNonFiniteWrite_(0)
 {
     read(dict);
-}
-
-
-const Foam::sphCloud*
-Foam::functionObjects::cloudStatistics::findCloud() const
-{
-    const sphCloud* cloudPtr = mesh_.findObject<sphCloud>(cloudName_);
-    if (!cloudPtr)
-    {
-        WarningInFunction
-            << "No sphCloud " << cloudName_ << " registered" << endl;
-    }
-    return cloudPtr;
 }
 
 
@@ -142,18 +131,19 @@ bool Foam::functionObjects::cloudStatistics::read(const dictionary& dict)
 
 bool Foam::functionObjects::cloudStatistics::execute()
 {
-    const sphCloud* cloudPtr = findCloud();
+    const sphCloud* cloudPtr = sphSampling::findCloud(mesh_, cloudName_);
     if (!cloudPtr) return false;
 
-    scalar mass, maxDensity;
+    scalar maxDensity;
     label nOverLimit, nNonFinite, nOutside;
-    sweep(*cloudPtr, mass, maxDensity, nOverLimit, nNonFinite, nOutside);
-    if (mass0_ < 0) mass0_ = mass;
+    sweep(*cloudPtr, mass_, maxDensity, nOverLimit, nNonFinite, nOutside);
+    sweepIndex_ = time_.timeIndex();
+    if (mass0_ < 0) mass0_ = mass_;
 
     maxDensityWrite_ = max(maxDensityWrite_, maxDensity);
     nOverLimitWrite_ = max(nOverLimitWrite_, nOverLimit);
     maxDensityRun_ = max(maxDensityRun_, maxDensity);
-    maxMassErrorRun_ = max(maxMassErrorRun_, mag(mass/mass0_ - 1));
+    maxMassErrorRun_ = max(maxMassErrorRun_, mag(mass_/mass0_ - 1));
     nOutsideWrite_ = max(nOutsideWrite_, nOutside);
     nNonFiniteWrite_ = max(nNonFiniteWrite_, nNonFinite);
     return true;
@@ -162,46 +152,25 @@ bool Foam::functionObjects::cloudStatistics::execute()
 
 bool Foam::functionObjects::cloudStatistics::write()
 {
-    const sphCloud* cloudPtr = findCloud();
-    if (!cloudPtr) return false;
-    const sphCloud& cloud = *cloudPtr;
+    // The maxima since the previous write include this step's sweep
+    if (sweepIndex_ != time_.timeIndex() && !execute()) return false;
+    const sphCloud& cloud = *sphSampling::findCloud(mesh_, cloudName_);
 
-    scalar mass, maxDensity;
-    label nOverLimit, nNonFinite, nOutside;
-    sweep(cloud, mass, maxDensity, nOverLimit, nNonFinite, nOutside);
-    if (mass0_ < 0) mass0_ = mass;
-    nOutside = max(nOutside, nOutsideWrite_) + countOutsideCells(cloud);
-    nNonFinite = max(nNonFinite, nNonFiniteWrite_);
-    nOverLimit = max(nOverLimit, nOverLimitWrite_);
-    maxDensity = max(maxDensity, maxDensityWrite_);
-
-    maxDensityRun_ = max(maxDensityRun_, maxDensity);
+    const label nOutside = nOutsideWrite_ + countOutsideCells(cloud);
     maxOutsideRun_ = max(maxOutsideRun_, nOutside);
-    maxNonFiniteRun_ = max(maxNonFiniteRun_, nNonFinite);
-
-    label nFluid = 0;
-    forAll(cloud.particles().kind, i)
-    {
-        if (cloud.particles().kind[i] == sphParticles::FLUID) ++nFluid;
-    }
+    maxNonFiniteRun_ = max(maxNonFiniteRun_, nNonFiniteWrite_);
 
     if (!file_.valid())
     {
-        const fileName dir
-        (
-            time_.globalPath()/"postProcessing"/name()
-          / time_.timeName(time_.startTime().value())
-        );
-        mkDir(dir);
-        file_.reset(new OFstream(dir/"cloudStatistics.csv"));
+        file_ = sphSampling::newCsv(time_, name(), "cloudStatistics.csv");
         file_() << "t,nFluid,massError,maxDensity,nOverLimit,maxSpeed,"
-            "nNonFinite,nOutside"
-            << nl;
+            "nNonFinite,nOutside" << nl;
     }
-    file_().precision(8);
-    file_() << time_.value() << ',' << nFluid << ',' << mass/mass0_ - 1 << ','
-        << maxDensity << ',' << nOverLimit << ',' << cloud.maxSpeed() << ','
-        << nNonFinite << ',' << nOutside << endl;
+    file_() << time_.value() << ','
+        << cloud.particles().count(sphParticles::FLUID) << ','
+        << mass_/mass0_ - 1 << ',' << maxDensityWrite_ << ','
+        << nOverLimitWrite_ << ',' << cloud.maxSpeed() << ','
+        << nNonFiniteWrite_ << ',' << nOutside << endl;
 
     maxDensityWrite_ = 0;
     nOverLimitWrite_ = 0;

@@ -73,6 +73,9 @@ class cloudStatistics
     scalar densityLimit_;
     autoPtr<OFstream> file_;
 
+    //- Time index of the last sweep and the fluid mass it found
+    label sweepIndex_;
+    scalar mass_;
     scalar mass0_;
     scalar maxDensityWrite_;
     scalar maxDensityRun_;
@@ -82,8 +85,6 @@ class cloudStatistics
     label maxNonFiniteRun_;
     label nOutsideWrite_;
     label nNonFiniteWrite_;
-
-    const sphCloud* findCloud() const;
 
     //- Fluid mass, max density deviation, non-finite and outside-box counts
     void sweep

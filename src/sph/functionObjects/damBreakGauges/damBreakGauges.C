@@ -8,8 +8,8 @@ License
 #include "damBreakGauges.H"
 #include "sphCloud.H"
 #include "sphCheck.H"
+#include "sphSampling.H"
 #include "addToRunTimeSelectionTable.H"
-#include "OSspecific.H"
 #include "volFields.H"
 #include "uniformDimensionedFields.H"
 #include "ListListOps.H"
@@ -62,13 +62,8 @@ bool Foam::functionObjects::damBreakGauges::fromCloud
     scalar& top
 ) const
 {
-    const sphCloud* cloudPtr = mesh_.findObject<sphCloud>(cloudName_);
-    if (!cloudPtr)
-    {
-        WarningInFunction
-            << "No sphCloud " << cloudName_ << " registered" << endl;
-        return false;
-    }
+    const sphCloud* cloudPtr = sphSampling::findCloud(mesh_, cloudName_);
+    if (!cloudPtr) return false;
     const sphParticles& P = cloudPtr->particles();
     const scalar dx = cloudPtr->parameters().dx;
     const scalar band = band_*dx;
@@ -226,17 +221,10 @@ bool Foam::functionObjects::damBreakGauges::write()
 
     if (!file_.valid())
     {
-        const fileName dir
-        (
-            time_.globalPath()/"postProcessing"/name()
-          / time_.timeName(time_.startTime().value())
-        );
-        mkDir(dir);
-        file_.reset(new OFstream(dir/"damBreak.csv"));
+        file_ = sphSampling::newCsv(time_, name(), "damBreak.csv");
         file_() << "t,T,Z_a,H_2a" << nl;
     }
 
-    file_().precision(8);
     file_() << t << ',' << T << ',' << (front - wall_)/a_ << ','
             << (top - floor_)/(2*a_) << endl;
     return true;

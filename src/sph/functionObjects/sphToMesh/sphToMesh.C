@@ -7,9 +7,9 @@ License
 
 #include "sphToMesh.H"
 #include "sphCloud.H"
+#include "sphSampling.H"
 #include "zeroGradientFvPatchFields.H"
 #include "IFstream.H"
-#include "OSspecific.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -86,15 +86,9 @@ void Foam::functionObjects::sphToMesh::compare(const volScalarField& alpha)
     {
         if (!file_.valid())
         {
-            const fileName dir
-            (
-                time_.globalPath()/"postProcessing"/name()/time_.timeName()
-            );
-            mkDir(dir);
-            file_.reset(new OFstream(dir/"L1.csv"));
+            file_ = sphSampling::newCsv(time_, name(), "L1.csv");
             file_() << "t,L1" << nl;
         }
-        file_().precision(8);
         file_() << time_.value() << ',' << L1 << endl;
     }
 }
@@ -159,13 +153,8 @@ bool Foam::functionObjects::sphToMesh::execute()
 
 bool Foam::functionObjects::sphToMesh::write()
 {
-    const sphCloud* cloudPtr = mesh_.findObject<sphCloud>(cloudName_);
-    if (!cloudPtr)
-    {
-        WarningInFunction
-            << "No sphCloud " << cloudName_ << " registered" << endl;
-        return false;
-    }
+    const sphCloud* cloudPtr = sphSampling::findCloud(mesh_, cloudName_);
+    if (!cloudPtr) return false;
     const sphParticles& P = cloudPtr->particles();
 
     interp_->update(mesh_.C(), P, cloudPtr->kernel(), mesh_.solutionD());
