@@ -78,7 +78,7 @@ int main(int argc, char *argv[])
     Info<< nl << "End: " << cloud.nSteps() << " steps, "
         << runTime.elapsedCpuTime() << " s CPU, time loop " << loopTime
         << " s wall, "
-        << cloud.nSteps()*cloud.particles().size()/max(loopTime, VSMALL)
+        << scalar(cloud.nSteps())*cloud.particles().size()/max(loopTime, VSMALL)
         << " particle-steps/s" << nl << endl;
 
     return 0;
