@@ -28,7 +28,7 @@ Foam::functionObjects::cloudStatistics::cloudStatistics
     const dictionary& dict
 )
 :
-    fvMeshFunctionObject(name, runTime, dict),
+    sphCloudFunctionObject(name, runTime, dict),
     sweepIndex_(-1),
     mass_(0),
     mass0_(-1),
@@ -121,8 +121,7 @@ Foam::label Foam::functionObjects::cloudStatistics::countOutsideCells
 
 bool Foam::functionObjects::cloudStatistics::read(const dictionary& dict)
 {
-    fvMeshFunctionObject::read(dict);
-    cloudName_ = dict.getOrDefault<word>("cloud", "sphCloud");
+    sphCloudFunctionObject::read(dict);
     openTop_ = dict.getOrDefault<bool>("openTop", true);
     densityLimit_ = sphCheck::inRange<scalar>(dict, "densityLimit", 0, 1, 0.03);
     return true;
@@ -131,7 +130,7 @@ bool Foam::functionObjects::cloudStatistics::read(const dictionary& dict)
 
 bool Foam::functionObjects::cloudStatistics::execute()
 {
-    const sphCloud* cloudPtr = sphSampling::findCloud(mesh_, cloudName_);
+    const sphCloud* cloudPtr = findCloud();
     if (!cloudPtr) return false;
 
     scalar maxDensity;
@@ -154,15 +153,14 @@ bool Foam::functionObjects::cloudStatistics::write()
 {
     // The maxima since the previous write include this step's sweep
     if (sweepIndex_ != time_.timeIndex() && !execute()) return false;
-    const sphCloud& cloud = *sphSampling::findCloud(mesh_, cloudName_);
+    const sphCloud& cloud = *findCloud();
 
     const label nOutside = nOutsideWrite_ + countOutsideCells(cloud);
     maxOutsideRun_ = max(maxOutsideRun_, nOutside);
     maxNonFiniteRun_ = max(maxNonFiniteRun_, nNonFiniteWrite_);
 
-    if (!file_.valid())
+    if (openCsv("cloudStatistics.csv"))
     {
-        file_ = sphSampling::newCsv(time_, name(), "cloudStatistics.csv");
         file_() << "t,nFluid,massError,maxDensity,nOverLimit,maxSpeed,"
             "nNonFinite,nOutside" << nl;
     }

@@ -53,8 +53,7 @@ SourceFiles
 #ifndef functionObjects_cloudStatistics_H
 #define functionObjects_cloudStatistics_H
 
-#include "fvMeshFunctionObject.H"
-#include "OFstream.H"
+#include "sphCloudFunctionObject.H"
 
 namespace Foam
 {
@@ -66,12 +65,10 @@ namespace functionObjects
 
 class cloudStatistics
 :
-    public fvMeshFunctionObject
+    public sphCloudFunctionObject
 {
-    word cloudName_;
     bool openTop_;
     scalar densityLimit_;
-    autoPtr<OFstream> file_;
 
     //- Time index of the last sweep and the fluid mass it found
     label sweepIndex_;

@@ -31,7 +31,7 @@ Foam::functionObjects::damBreakGauges::damBreakGauges
     const dictionary& dict
 )
 :
-    fvMeshFunctionObject(name, runTime, dict)
+    sphCloudFunctionObject(name, runTime, dict)
 {
     read(dict);
 }
@@ -39,8 +39,7 @@ Foam::functionObjects::damBreakGauges::damBreakGauges
 
 bool Foam::functionObjects::damBreakGauges::read(const dictionary& dict)
 {
-    fvMeshFunctionObject::read(dict);
-    cloudName_ = dict.getOrDefault<word>("cloud", "sphCloud");
+    sphCloudFunctionObject::read(dict);
     a_ = sphCheck::positive<scalar>(dict, "a");
     wall_ = dict.getOrDefault<scalar>("wall", 0);
     floor_ = dict.getOrDefault<scalar>("floor", 0);
@@ -50,11 +49,6 @@ bool Foam::functionObjects::damBreakGauges::read(const dictionary& dict)
 }
 
 
-bool Foam::functionObjects::damBreakGauges::execute()
-{
-    return true;
-}
-
 
 bool Foam::functionObjects::damBreakGauges::fromCloud
 (
@@ -62,7 +56,7 @@ bool Foam::functionObjects::damBreakGauges::fromCloud
     scalar& top
 ) const
 {
-    const sphCloud* cloudPtr = sphSampling::findCloud(mesh_, cloudName_);
+    const sphCloud* cloudPtr = findCloud();
     if (!cloudPtr) return false;
     const sphParticles& P = cloudPtr->particles();
     const scalar dx = cloudPtr->parameters().dx;
@@ -219,9 +213,8 @@ bool Foam::functionObjects::damBreakGauges::write()
         return true;
     }
 
-    if (!file_.valid())
+    if (openCsv("damBreak.csv"))
     {
-        file_ = sphSampling::newCsv(time_, name(), "damBreak.csv");
         file_() << "t,T,Z_a,H_2a" << nl;
     }
 

@@ -60,8 +60,7 @@ SourceFiles
 #ifndef functionObjects_damBreakGauges_H
 #define functionObjects_damBreakGauges_H
 
-#include "fvMeshFunctionObject.H"
-#include "OFstream.H"
+#include "sphCloudFunctionObject.H"
 
 namespace Foam
 {
@@ -70,15 +69,13 @@ namespace functionObjects
 
 class damBreakGauges
 :
-    public fvMeshFunctionObject
+    public sphCloudFunctionObject
 {
-    word cloudName_;
     scalar a_;
     scalar wall_;
     scalar floor_;
     scalar band_;
     word fieldName_;
-    autoPtr<OFstream> file_;
 
     //- front and top from the particles of the cloud; false if none
     bool fromCloud(scalar& front, scalar& top) const;
@@ -99,7 +96,6 @@ public:
     damBreakGauges(const word& name, const Time& runTime, const dictionary& dict);
 
     virtual bool read(const dictionary& dict);
-    virtual bool execute();
     virtual bool write();
 };
 

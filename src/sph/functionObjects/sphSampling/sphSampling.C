@@ -7,7 +7,6 @@ License
 
 #include "sphSampling.H"
 #include "sphCheck.H"
-#include "OSspecific.H"
 
 const Foam::Enum<Foam::sphSampling::interpolationType>
 Foam::sphSampling::interpolationNames
@@ -58,40 +57,6 @@ Foam::sphSampling::sphSampling(const sphCloud& cloud)
 }
 
 
-const Foam::sphCloud* Foam::sphSampling::findCloud
-(
-    const fvMesh& mesh,
-    const word& name
-)
-{
-    const sphCloud* c = mesh.findObject<sphCloud>(name);
-    if (!c)
-    {
-        WarningInFunction << "No sphCloud " << name << " registered" << endl;
-    }
-    return c;
-}
-
-
-Foam::autoPtr<Foam::OFstream> Foam::sphSampling::newCsv
-(
-    const Time& runTime,
-    const word& name,
-    const word& file
-)
-{
-    const fileName dir
-    (
-        runTime.globalPath()/"postProcessing"/name
-       /runTime.timeName(runTime.startTime().value())
-    );
-    mkDir(dir);
-    autoPtr<OFstream> os(new OFstream(dir/file));
-    os().precision(8);
-    return os;
-}
-
-
 Foam::sphSampling::interpolationType Foam::sphSampling::readInterpolation
 (
     const dictionary& dict
@@ -104,6 +69,28 @@ Foam::sphSampling::interpolationType Foam::sphSampling::readInterpolation
             dict, "interpolation", interpolationNames.sortedToc(), "momentum"
         )
     ];
+}
+
+
+Foam::scalar Foam::sphSampling::supportOffset(const scalar offsetInH) const
+{
+    const sphKernel& W = cloud_.kernel();
+    return offsetInH < 0 ? W.radius() : offsetInH*W.h();
+}
+
+
+void Foam::sphSampling::patchMotion
+(
+    const label patchi,
+    const scalar t,
+    vector& shift,
+    vector& aw
+) const
+{
+    const wallMotion* motion = cloud_.motion();
+    const label m = motion ? motion->motionIndex(patchi) : -1;
+    shift = m >= 0 ? motion->displacement(m) : Zero;
+    aw = m >= 0 ? motion->acceleration(m, t) : vector(Zero);
 }
 
 

@@ -54,7 +54,6 @@ SourceFiles
 #define sphSampling_H
 
 #include "sphCloud.H"
-#include "OFstream.H"
 
 namespace Foam
 {
@@ -80,19 +79,22 @@ public:
 
     explicit sphSampling(const sphCloud& cloud);
 
-    //- The registered cloud; warns and returns null when there is none
-    static const sphCloud* findCloud(const fvMesh& mesh, const word& name);
-
-    //- CSV file postProcessing/<name>/<startTime>/<file>
-    static autoPtr<OFstream> newCsv
-    (
-        const Time& runTime,
-        const word& name,
-        const word& file
-    );
-
     //- Interpolation type from keyword 'interpolation' (default momentum)
     static interpolationType readInterpolation(const dictionary& dict);
+
+    //- Centre of the wall-pressure support inside the wall: offsetInH
+    //  smoothing lengths, or the kernel radius when negative
+    scalar supportOffset(const scalar offsetInH) const;
+
+    //- Displacement and acceleration at time t of mesh patch patchi
+    //  (zero for a fixed patch)
+    void patchMotion
+    (
+        const label patchi,
+        const scalar t,
+        vector& shift,
+        vector& aw
+    ) const;
 
     //- sum_b V_b W over fluid particles
     scalar fluidFraction(const point& x) const;

@@ -84,9 +84,8 @@ void Foam::functionObjects::sphToMesh::compare(const volScalarField& alpha)
 
     if (Pstream::master())
     {
-        if (!file_.valid())
+        if (openCsv("L1.csv"))
         {
-            file_ = sphSampling::newCsv(time_, name(), "L1.csv");
             file_() << "t,L1" << nl;
         }
         file_() << time_.value() << ',' << L1 << endl;
@@ -103,7 +102,7 @@ Foam::functionObjects::sphToMesh::sphToMesh
     const dictionary& dict
 )
 :
-    fvMeshFunctionObject(name, runTime, dict)
+    sphCloudFunctionObject(name, runTime, dict)
 {
     read(dict);
 
@@ -120,8 +119,7 @@ Foam::functionObjects::sphToMesh::sphToMesh
 
 bool Foam::functionObjects::sphToMesh::read(const dictionary& dict)
 {
-    fvMeshFunctionObject::read(dict);
-    cloudName_ = dict.getOrDefault<word>("cloud", "sphCloud");
+    sphCloudFunctionObject::read(dict);
     interp_ = sphMeshInterpolation::New(dict);
     referenceField_ = dict.getOrDefault<word>("referenceField", "alpha.water");
 
@@ -145,15 +143,10 @@ bool Foam::functionObjects::sphToMesh::read(const dictionary& dict)
 }
 
 
-bool Foam::functionObjects::sphToMesh::execute()
-{
-    return true;
-}
-
 
 bool Foam::functionObjects::sphToMesh::write()
 {
-    const sphCloud* cloudPtr = sphSampling::findCloud(mesh_, cloudName_);
+    const sphCloud* cloudPtr = findCloud();
     if (!cloudPtr) return false;
     const sphParticles& P = cloudPtr->particles();
 

@@ -61,9 +61,8 @@ SourceFiles
 #ifndef functionObjects_sphToMesh_H
 #define functionObjects_sphToMesh_H
 
-#include "fvMeshFunctionObject.H"
+#include "sphCloudFunctionObject.H"
 #include "volFields.H"
-#include "OFstream.H"
 #include "sphMeshInterpolation.H"
 
 namespace Foam
@@ -73,13 +72,11 @@ namespace functionObjects
 
 class sphToMesh
 :
-    public fvMeshFunctionObject
+    public sphCloudFunctionObject
 {
-    word cloudName_;
     autoPtr<sphMeshInterpolation> interp_;
     fileName reference_;
     word referenceField_;
-    autoPtr<OFstream> file_;
 
     //- The registered field, created on first use
     template<class Type>
@@ -99,7 +96,6 @@ public:
     sphToMesh(const word& name, const Time& runTime, const dictionary& dict);
 
     virtual bool read(const dictionary& dict);
-    virtual bool execute();
     virtual bool write();
 };
 

@@ -125,7 +125,7 @@ Foam::functionObjects::wallForces::wallForces
     const dictionary& dict
 )
 :
-    fvMeshFunctionObject(name, runTime, dict)
+    sphCloudFunctionObject(name, runTime, dict)
 {
     read(dict);
 }
@@ -133,8 +133,7 @@ Foam::functionObjects::wallForces::wallForces
 
 bool Foam::functionObjects::wallForces::read(const dictionary& dict)
 {
-    fvMeshFunctionObject::read(dict);
-    cloudName_ = dict.getOrDefault<word>("cloud", "sphCloud");
+    sphCloudFunctionObject::read(dict);
     patchNames_ = dict.get<wordList>("patches");
     spacing_ = sphCheck::inRange<scalar>(dict, "spacing", 0.1, 10, 1);
     interpolation_ = sphSampling::readInterpolation(dict);
@@ -144,15 +143,10 @@ bool Foam::functionObjects::wallForces::read(const dictionary& dict)
 }
 
 
-bool Foam::functionObjects::wallForces::execute()
-{
-    return true;
-}
-
 
 bool Foam::functionObjects::wallForces::write()
 {
-    const sphCloud* cloudPtr = sphSampling::findCloud(mesh_, cloudName_);
+    const sphCloud* cloudPtr = findCloud();
     if (!cloudPtr) return false;
 
     if (points_.empty())
@@ -160,15 +154,11 @@ bool Foam::functionObjects::wallForces::write()
         makePoints(spacing_*cloudPtr->parameters().dx);
     }
     const sphSampling sampling(*cloudPtr);
-    const wallMotion* motion = cloudPtr->motion();
     const auto type = sphSampling::interpolationType(interpolation_);
-    const scalar offset =
-        offset_ < 0
-      ? cloudPtr->kernel().radius() : offset_*cloudPtr->kernel().h();
+    const scalar offset = sampling.supportOffset(offset_);
 
-    if (!file_.valid())
+    if (openCsv("wallForces.csv"))
     {
-        file_ = sphSampling::newCsv(time_, name(), "wallForces.csv");
         file_() << "# pressure force of the fluid on each patch, "
                 << (mesh_.nSolutionD() == 2 ? "N/m (per unit width)" : "N")
                 << nl << 't';
@@ -182,10 +172,8 @@ bool Foam::functionObjects::wallForces::write()
     file_() << time_.value();
     forAll(patchIds_, pi)
     {
-        const label m = motion ? motion->motionIndex(patchIds_[pi]) : -1;
-        const vector shift = m >= 0 ? motion->displacement(m) : Zero;
-        const vector aw =
-            m >= 0 ? motion->acceleration(m, time_.value()) : vector(Zero);
+        vector shift, aw;
+        sampling.patchMotion(patchIds_[pi], time_.value(), shift, aw);
 
         scalar F = 0;
         forAll(points_[pi], i)

@@ -51,8 +51,7 @@ SourceFiles
 #ifndef functionObjects_wallForces_H
 #define functionObjects_wallForces_H
 
-#include "fvMeshFunctionObject.H"
-#include "OFstream.H"
+#include "sphCloudFunctionObject.H"
 #include "pointField.H"
 #include "scalarField.H"
 
@@ -63,9 +62,8 @@ namespace functionObjects
 
 class wallForces
 :
-    public fvMeshFunctionObject
+    public sphCloudFunctionObject
 {
-    word cloudName_;
     wordList patchNames_;
     scalar spacing_;
     label interpolation_;
@@ -77,8 +75,6 @@ class wallForces
     List<scalarField> areas_;
     List<vector> normals_;
 
-    autoPtr<OFstream> file_;
-
     //- Sample lattice of each patch at spacing dx
     void makePoints(const scalar dx);
 
@@ -89,7 +85,6 @@ public:
     wallForces(const word& name, const Time& runTime, const dictionary& dict);
 
     virtual bool read(const dictionary& dict);
-    virtual bool execute();
     virtual bool write();
 };
 

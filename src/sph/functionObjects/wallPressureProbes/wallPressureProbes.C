@@ -85,7 +85,7 @@ Foam::functionObjects::wallPressureProbes::wallPressureProbes
     const dictionary& dict
 )
 :
-    fvMeshFunctionObject(name, runTime, dict)
+    sphCloudFunctionObject(name, runTime, dict)
 {
     read(dict);
 }
@@ -93,8 +93,7 @@ Foam::functionObjects::wallPressureProbes::wallPressureProbes
 
 bool Foam::functionObjects::wallPressureProbes::read(const dictionary& dict)
 {
-    fvMeshFunctionObject::read(dict);
-    cloudName_ = dict.getOrDefault<word>("cloud", "sphCloud");
+    sphCloudFunctionObject::read(dict);
     probes_ = dict.get<pointField>("probes");
     if (probes_.empty())
     {
@@ -110,52 +109,33 @@ bool Foam::functionObjects::wallPressureProbes::read(const dictionary& dict)
 }
 
 
-bool Foam::functionObjects::wallPressureProbes::execute()
-{
-    return true;
-}
-
 
 bool Foam::functionObjects::wallPressureProbes::write()
 {
-    const sphCloud* cloudPtr = sphSampling::findCloud(mesh_, cloudName_);
+    const sphCloud* cloudPtr = findCloud();
     if (!cloudPtr) return false;
     const sphSampling sampling(*cloudPtr);
     if (normals_.empty())
     {
         findNormals();
     }
-    const scalar h = cloudPtr->kernel().h();
-    const scalar offset = offset_ < 0 ? cloudPtr->kernel().radius() : offset_*h;
-    const wallMotion* motion = cloudPtr->motion();
+    const scalar offset = sampling.supportOffset(offset_);
 
-    if (!file_.valid())
+    if (openCsv("wallPressure.csv"))
     {
-        file_ = sphSampling::newCsv(time_, name(), "wallPressure.csv");
         file_() << "# wall pressure (Pa), "
                 << sphSampling::interpolationNames
                    [sphSampling::interpolationType(interpolation_)]
                 << " kernel interpolation of the fluid particles about "
                 << offset << " inside the wall" << nl;
-        forAll(probes_, i)
-        {
-            file_() << "# p_" << i << " at " << probes_[i] << nl;
-        }
-        file_() << 't';
-        forAll(probes_, i)
-        {
-            file_() << ",p_" << i;
-        }
-        file_() << nl;
+        writePointColumns("p", probes_);
     }
 
     file_() << time_.value();
     forAll(probes_, i)
     {
-        const label m = motion ? motion->motionIndex(patchOf_[i]) : -1;
-        const vector shift = m >= 0 ? motion->displacement(m) : Zero;
-        const vector aw =
-            m >= 0 ? motion->acceleration(m, time_.value()) : vector(Zero);
+        vector shift, aw;
+        sampling.patchMotion(patchOf_[i], time_.value(), shift, aw);
         file_() << ','
             << sampling.wallPressure
                (

@@ -46,8 +46,7 @@ SourceFiles
 #ifndef functionObjects_wallPressureProbes_H
 #define functionObjects_wallPressureProbes_H
 
-#include "fvMeshFunctionObject.H"
-#include "OFstream.H"
+#include "sphCloudFunctionObject.H"
 #include "pointField.H"
 
 namespace Foam
@@ -57,9 +56,8 @@ namespace functionObjects
 
 class wallPressureProbes
 :
-    public fvMeshFunctionObject
+    public sphCloudFunctionObject
 {
-    word cloudName_;
     pointField probes_;
     wordList patchNames_;
     label interpolation_;
@@ -70,7 +68,6 @@ class wallPressureProbes
     labelList patchOf_;
 
     void findNormals();
-    autoPtr<OFstream> file_;
 
 public:
 
@@ -84,7 +81,6 @@ public:
     );
 
     virtual bool read(const dictionary& dict);
-    virtual bool execute();
     virtual bool write();
 };
 

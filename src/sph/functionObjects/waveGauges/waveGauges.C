@@ -27,7 +27,7 @@ Foam::functionObjects::waveGauges::waveGauges
     const dictionary& dict
 )
 :
-    fvMeshFunctionObject(name, runTime, dict)
+    sphCloudFunctionObject(name, runTime, dict)
 {
     read(dict);
 }
@@ -35,8 +35,7 @@ Foam::functionObjects::waveGauges::waveGauges
 
 bool Foam::functionObjects::waveGauges::read(const dictionary& dict)
 {
-    fvMeshFunctionObject::read(dict);
-    cloudName_ = dict.getOrDefault<word>("cloud", "sphCloud");
+    sphCloudFunctionObject::read(dict);
     points_ = dict.get<pointField>("points");
     if (points_.empty())
     {
@@ -51,15 +50,10 @@ bool Foam::functionObjects::waveGauges::read(const dictionary& dict)
 }
 
 
-bool Foam::functionObjects::waveGauges::execute()
-{
-    return true;
-}
-
 
 bool Foam::functionObjects::waveGauges::write()
 {
-    const sphCloud* cloudPtr = sphSampling::findCloud(mesh_, cloudName_);
+    const sphCloud* cloudPtr = findCloud();
     if (!cloudPtr) return false;
 
     const sphParameters& par = cloudPtr->parameters();
@@ -68,21 +62,11 @@ bool Foam::functionObjects::waveGauges::write()
     const label nSamples = label(height_/ds) + 1;
     const sphSampling sampling(*cloudPtr);
 
-    if (!file_.valid())
+    if (openCsv("waveGauges.csv"))
     {
-        file_ = sphSampling::newCsv(time_, name(), "waveGauges.csv");
         file_() << "# surface elevation above datum " << datum_
                 << " along " << up << nl;
-        forAll(points_, gi)
-        {
-            file_() << "# eta_" << gi << " at " << points_[gi] << nl;
-        }
-        file_() << 't';
-        forAll(points_, gi)
-        {
-            file_() << ",eta_" << gi;
-        }
-        file_() << nl;
+        writePointColumns("eta", points_);
     }
 
     file_() << time_.value();

@@ -47,8 +47,7 @@ SourceFiles
 #ifndef functionObjects_waveGauges_H
 #define functionObjects_waveGauges_H
 
-#include "fvMeshFunctionObject.H"
-#include "OFstream.H"
+#include "sphCloudFunctionObject.H"
 #include "pointField.H"
 
 namespace Foam
@@ -58,14 +57,12 @@ namespace functionObjects
 
 class waveGauges
 :
-    public fvMeshFunctionObject
+    public sphCloudFunctionObject
 {
-    word cloudName_;
     pointField points_;
     scalar height_;
     scalar datum_;
     scalar resolution_;
-    autoPtr<OFstream> file_;
 
 public:
 
@@ -74,7 +71,6 @@ public:
     waveGauges(const word& name, const Time& runTime, const dictionary& dict);
 
     virtual bool read(const dictionary& dict);
-    virtual bool execute();
     virtual bool write();
 };
 
