@@ -24,10 +24,17 @@ Usage
 
     Threads: OMP_NUM_THREADS. Restart: startFrom latestTime in controlDict.
 
+    A restart reads the cloud of the start time and never regenerates it:
+    a start time whose cloud is incomplete (a run killed while writing) is
+    a fatal error naming the missing files and the last complete time.
+    -fallbackToLastComplete moves the incomplete times after it aside (to
+    <time>.incomplete) so that startFrom latestTime restarts from it.
+
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "sphCloud.H"
+#include "sphCloudFiles.H"
 #include "clockTime.H"
 
 int main(int argc, char *argv[])
@@ -37,7 +44,22 @@ int main(int argc, char *argv[])
         "Weakly compressible SPH solver for free-surface flow"
     );
 
+    argList::addBoolOption
+    (
+        "fallbackToLastComplete",
+        "Restart from the last time whose cloud is complete: incomplete later"
+        " times are moved aside to <time>.incomplete"
+    );
+
     #include "setRootCaseLists.H"
+
+    // Before Time reads the start time, so that latestTime finds it
+    if (args.found("fallbackToLastComplete"))
+    {
+        const fileName caseDir(args.path());
+        sphCloudFiles(caseDir, sphCloud::cloudName(caseDir)).setAsideIncomplete();
+    }
+
     #include "createTime.H"
     #include "createMesh.H"
 

@@ -11,6 +11,7 @@ License
 #include "vtpSeriesWriter.H"
 #include "uniformDimensionedFields.H"
 #include "Time.H"
+#include "IFstream.H"
 
 namespace Foam
 {
@@ -18,21 +19,18 @@ namespace Foam
 }
 
 
-namespace
+Foam::word Foam::sphCloud::cloudName(const fileName& caseDir)
 {
-    Foam::word readCloudName(const Foam::fvMesh& mesh)
+    // Before the cloud (its objectRegistry needs the name) and before Time
+    // (sphFoam -fallbackToLastComplete): a plain read of the file
+    const fileName path(caseDir/"constant"/"sphProperties");
+    IFstream is(path);
+    if (!is.good())
     {
-        using namespace Foam;
-        IOdictionary dict
-        (
-            IOobject
-            (
-                "sphProperties", mesh.time().constant(), mesh,
-                IOobject::MUST_READ, IOobject::NO_WRITE, false
-            )
-        );
-        return dict.getOrDefault<word>("cloudName", "sphCloud");
+        FatalErrorInFunction
+            << "Cannot open " << path << exit(FatalError);
     }
+    return dictionary(is).getOrDefault<word>("cloudName", "sphCloud");
 }
 
 
@@ -175,7 +173,7 @@ void Foam::sphCloud::checkState() const
 
 Foam::sphCloud::sphCloud(const fvMesh& mesh)
 :
-    cloud(mesh, readCloudName(mesh)),
+    cloud(mesh, cloudName(mesh.time().path())),
     mesh_(mesh),
     dict_
     (
@@ -189,7 +187,8 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     g_(Zero),
     wallLayers_(0),
     reorderInterval_(20),
-    nSteps_(0)
+    nSteps_(0),
+    stepIndex_(0)
 {
     readResolution();
 
@@ -343,8 +342,9 @@ void Foam::sphCloud::evolve()
     }
     ratesCurrent_ = false;
     ++nSteps_;
+    ++stepIndex_;
 
-    if (nSteps_ % reorderInterval_ == 0)
+    if (stepIndex_ % reorderInterval_ == 0)
     {
         reorder();
     }

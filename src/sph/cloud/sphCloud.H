@@ -13,9 +13,10 @@ Description
     configured from constant/sphProperties.
 
     On construction it reads the cloud of the start time
-    (<time>/lagrangian/<name>/) or, when there is none, generates the
-    particles from the mesh patches and the fluid regions, sets the
-    hydrostatic density and writes them at the start time.
+    (<time>/lagrangian/<name>/) or, in a case that has never written one,
+    generates the particles from the mesh patches and the fluid regions,
+    sets the hydrostatic density and writes them at the start time. A
+    start time whose cloud is incomplete is a fatal error (sphCloudFiles).
 
     It is an OpenFOAM cloud (an objectRegistry under lagrangian/<name>), so
     runTime.write() writes it: one IOField per particle field plus the
@@ -87,7 +88,10 @@ class sphCloud
     vector g_;
     label wallLayers_;
     label reorderInterval_;
+    //- Steps of this run
     label nSteps_;
+    //- Steps since the particles were generated (kept across restarts)
+    label stepIndex_;
     scalar acousticCoeff_;
     scalar forceCoeff_;
     scalar viscousCoeff_;
@@ -110,12 +114,16 @@ class sphCloud
         //- Stop with a diagnosis if the state is not finite or diverged
         void checkState() const;
 
-        //- Read the cloud of the current time; false if there is none
+        //- Read the cloud of the current time; false when the case has
+        //  never written one. Fatal when it is incomplete (sphCloudFiles).
         bool readParticles();
 
 public:
 
     TypeName("sphCloud");
+
+    //- The cloudName entry of constant/sphProperties (default sphCloud)
+    static word cloudName(const fileName& caseDir);
 
     //- Read or generate the cloud of the start time
     sphCloud(const fvMesh& mesh);

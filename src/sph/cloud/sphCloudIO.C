@@ -10,17 +10,24 @@ Description
         <time>/lagrangian/<name>/positions    (x y z) celli, v1706 format
         <time>/lagrangian/<name>/U, rho, p, mass, kind, patch, origId, origProcId
         <time>/uniform/lagrangian/<name>/cloudProperties  (geometry positions,
-                                                 initial fluidHeight)
+                        initial fluidHeight, stepIndex, particleCount, fields)
 
     Positions are written from the particle coordinates directly, so a
     binary write and read back are bit-identical (ascii keeps
     writePrecision digits). Particles outside the mesh (the wall layers)
     carry the nearest cell.
 
+    Crash safety (sphCloudFiles.H): cloudProperties is removed first, each
+    file is written atomically, and cloudProperties is written last, so it
+    marks a complete cloud. Readers (Cloud<passiveParticle>, foamToVTK,
+    ParaView) read these files as before.
+
 \*---------------------------------------------------------------------------*/
 
 #include "sphCloud.H"
+#include "sphCloudFiles.H"
 #include "sphPositionsIO.H"
+#include "atomicWrite.H"
 #include "vtpSeriesWriter.H"
 #include "IOField.H"
 #include "treeDataCell.H"
@@ -33,7 +40,10 @@ namespace
     (
         const Foam::sphCloud& c,
         const Foam::word& name,
-        const ListType& values
+        const ListType& values,
+        Foam::IOstream::streamFormat fmt,
+        Foam::IOstream::versionNumber ver,
+        Foam::IOstream::compressionType cmp
     )
     {
         using namespace Foam;
@@ -50,7 +60,7 @@ namespace
         {
             f[i] = values[i];
         }
-        f.write();
+        sphIO::writeAtomic(f, fmt, ver, cmp);
     }
 
     template<class Type>
@@ -76,17 +86,25 @@ namespace
 
 bool Foam::sphCloud::readParticles()
 {
+    // Fatal unless the start time's cloud is complete or the case has
+    // never written one
+    if (sphCloudFiles(time().path(), name()).checkStart(time().timeName()))
+    {
+        return false;
+    }
+
     sphPositionsIO positions
     (
         IOobject
         (
             "positions", time().timeName(), *this,
-            IOobject::READ_IF_PRESENT, IOobject::NO_WRITE, false
+            IOobject::MUST_READ, IOobject::NO_WRITE, false
         )
     );
     if (!positions.headerOk())
     {
-        return false;
+        FatalErrorInFunction
+            << "Cannot read " << positions.objectPath() << exit(FatalError);
     }
 
     const pointField x(positions.readPositions());
@@ -135,6 +153,9 @@ bool Foam::sphCloud::readParticles()
     {
         const IOdictionary props(propsIO);
         params_.fluidHeight = props.getOrDefault<scalar>("fluidHeight", 0);
+        // The reorder schedule goes on where it was, so that a restart
+        // sums in the order the straight run does
+        stepIndex_ = props.getOrDefault<label>("stepIndex", 0);
     }
     return true;
 }
@@ -165,20 +186,16 @@ bool Foam::sphCloud::writeObject
         cells[i] = c;
     }
 
-    // Positions format, read by Cloud<passiveParticle> and ParaView
-    IOdictionary props
-    (
-        IOobject
-        (
-            "cloudProperties", time().timeName(),
-            "uniform"/cloud::prefix/name(), db(),
-            IOobject::NO_READ, IOobject::NO_WRITE, false
-        )
-    );
-    props.add("geometry", word("positions"));
-    props.add("fluidHeight", params_.fluidHeight);
-    props.subDictOrAdd("processor0").add("particleCount", n);
-    props.regIOobject::writeObject(IOstream::ASCII, ver, cmp, true);
+    // The marker goes first and comes back last: a cloud rewritten in part
+    // is never taken for a complete one
+    const sphCloudFiles files(time().path(), name());
+    const fileName marker(files.markerPath(time().timeName()));
+    if (isFile(marker, false) && !rm(marker))
+    {
+        FatalErrorInFunction
+            << "Cannot remove " << marker << " before rewriting the cloud"
+            << exit(FatalError);
+    }
 
     sphPositionsIO positions
     (
@@ -190,18 +207,39 @@ bool Foam::sphCloud::writeObject
         P.x,
         cells
     );
-    positions.writeObject(fmt, ver, cmp, true);
+    sphIO::writeAtomic(positions, fmt, ver, cmp);
 
-    writeField<vector>(*this, "U", P.U);
-    writeField<scalar>(*this, "rho", P.rho);
-    writeField<scalar>(*this, "p", P.p);
-    writeField<scalar>(*this, "mass", P.m);
-    writeField<label>(*this, "kind", P.kind);
-    writeField<label>(*this, "patch", P.patch);
-    writeField<label>(*this, "origId", P.origId);
-    writeField<label>(*this, "origProcId", labelList(n, Pstream::myProcNo()));
+    writeField<vector>(*this, "U", P.U, fmt, ver, cmp);
+    writeField<scalar>(*this, "rho", P.rho, fmt, ver, cmp);
+    writeField<scalar>(*this, "p", P.p, fmt, ver, cmp);
+    writeField<scalar>(*this, "mass", P.m, fmt, ver, cmp);
+    writeField<label>(*this, "kind", P.kind, fmt, ver, cmp);
+    writeField<label>(*this, "patch", P.patch, fmt, ver, cmp);
+    writeField<label>(*this, "origId", P.origId, fmt, ver, cmp);
+    writeField<label>
+    (
+        *this, "origProcId", labelList(n, Pstream::myProcNo()), fmt, ver, cmp
+    );
 
     vtp_->write(P);
+
+    // Positions format, read by Cloud<passiveParticle> and ParaView; the
+    // completeness marker
+    IOdictionary props
+    (
+        IOobject
+        (
+            "cloudProperties", time().timeName(),
+            "uniform"/cloud::prefix/name(), db(),
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        )
+    );
+    props.add("geometry", word("positions"));
+    props.add("fluidHeight", params_.fluidHeight);
+    props.add("stepIndex", stepIndex_);
+    props.add("fields", sphCloudFiles::fieldNames);
+    props.subDictOrAdd("processor0").add("particleCount", n);
+    sphIO::writeAtomic(props, IOstream::ASCII, ver, IOstream::UNCOMPRESSED);
 
     return true;
 }

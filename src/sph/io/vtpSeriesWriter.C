@@ -16,6 +16,7 @@ License
 #include <vtkXMLPolyDataWriter.h>
 
 #include "vtpSeriesWriter.H"
+#include "atomicWrite.H"
 #include "OFstream.H"
 #include "IFstream.H"
 #include "OSspecific.H"
@@ -92,7 +93,7 @@ void Foam::vtpSeriesWriter::readSeries()
 
 void Foam::vtpSeriesWriter::writeSeries() const
 {
-    const fileName tmp(pvdPath() + ".tmp");
+    const fileName tmp(sphIO::temporaryName(pvdPath()));
     {
         OFstream os(tmp);
         os  << "<?xml version=\"1.0\"?>" << nl
@@ -107,7 +108,7 @@ void Foam::vtpSeriesWriter::writeSeries() const
         os  << "  </Collection>" << nl << "</VTKFile>" << nl;
     }
     // Atomic replace: the index is never half written
-    Foam::mv(tmp, pvdPath());
+    sphIO::commit(tmp, pvdPath());
 }
 
 
@@ -145,8 +146,10 @@ void Foam::vtpSeriesWriter::write(const sphParticles& P) const
     const fileName rel(cloudName_/cloudName_ + "_" + time_.timeName() + ".vtp");
     mkDir(dir_/cloudName_);
 
+    // Written whole under a hidden name, then renamed (atomicWrite.H)
+    const fileName tmp(sphIO::temporaryName(dir_/rel));
     auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-    writer->SetFileName((dir_/rel).c_str());
+    writer->SetFileName(tmp.c_str());
     writer->SetInputData(poly);
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
@@ -155,8 +158,9 @@ void Foam::vtpSeriesWriter::write(const sphParticles& P) const
     if (!writer->Write())
     {
         FatalErrorInFunction
-            << "Cannot write " << dir_/rel << exit(FatalError);
+            << "Cannot write " << tmp << exit(FatalError);
     }
+    sphIO::commit(tmp, dir_/rel);
 
     // Replace an entry of the same time, else append
     const scalar t = time_.value();
