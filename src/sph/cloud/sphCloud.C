@@ -99,6 +99,11 @@ void Foam::sphCloud::generate()
             << "    e.g. fluid { source setFieldsDict; }  (sources:"
             << " setFieldsDict regions alpha)" << exit(FatalIOError);
     }
+    const Pair<scalar> n
+    (
+        gen.estimate(dict_.subDict("fluid"), dict_.findDict("walls"))
+    );
+    checkMemory(n.first(), n.second());
     gen.fluid(dict_.subDict("fluid"), params_.rho0, particles_);
     if (dict_.found("walls"))
     {
@@ -268,8 +273,7 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
         << particles_.count(sphParticles::MOVING_WALL) << " moving wall), "
         << params_.nDim << "D, dx " << params_.dx << ", h " << params_.h
         << ", kernel " << params_.kernel << ", c0 " << params_.c0
-        << ", " << sphParticles::bytesPerParticle() + 14*sizeof(scalar) + 2*sizeof(label)
-        << " bytes/particle" << nl << endl;
+        << ", " << bytesPerParticle() << " bytes/particle" << nl << endl;
 
     if (!restart)
     {

@@ -35,12 +35,15 @@ Usage
                                             // + motion { <patch> {...} } (wallMotion)
         fluid            { source setFieldsDict; }
         reorderInterval  20;                // steps between sorts by cell
+        maxParticles     2000000;           // optional: refuse larger cases
         maxDensityVariation 0.2;            // divergence stop, |rho/rho0-1|
     \endverbatim
 
 SourceFiles
     sphCloud.C
     sphCloudIO.C
+    sphCloudFiles.C
+    sphCloudMemory.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -102,8 +105,12 @@ class sphCloud
         //- Validated resolution entries of sphProperties
         void readResolution();
 
-        //- Generate particles, returns the number of wall particles
+        //- Generate the particles, after the memory guard
         void generate();
+
+        //- Fatal when the estimated particles exceed maxParticles or need
+        //  more memory than the machine has available (sphCloudMemory.C)
+        void checkMemory(const scalar nFluid, const scalar nWall) const;
 
         //- Recompute p, the neighbour grid and the rates
         void evaluate();
@@ -124,6 +131,13 @@ public:
 
     //- The cloudName entry of constant/sphProperties (default sphCloud)
     static word cloudName(const fileName& caseDir);
+
+    //- Bytes per particle held during a step: state, rates, the
+    //  integrator's copy, the neighbour search
+    static label bytesPerParticle();
+
+    //- Bytes per particle at the peak: a step plus a write
+    static label peakBytesPerParticle();
 
     //- Read or generate the cloud of the start time
     sphCloud(const fvMesh& mesh);

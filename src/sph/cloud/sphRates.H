@@ -28,6 +28,12 @@ struct sphRates
     scalarField drhodt;
     vectorField xsph;
 
+    //- Bytes per particle of the fields above
+    static constexpr label bytesPerParticle()
+    {
+        return 2*sizeof(vector) + sizeof(scalar);
+    }
+
     void setSize(const label n)
     {
         dUdt.setSize(n, Zero);

@@ -8,6 +8,7 @@ License
 #include "fluidRegion.H"
 #include "topoSetSource.H"
 #include "cellSet.H"
+#include "mathematicalConstants.H"
 
 Foam::fluidRegion::fluidRegion
 (
@@ -122,4 +123,30 @@ bool Foam::fluidRegion::contains(const point& p, const label celli) const
             return celli >= 0 && cells_.test(celli);
     }
     return false;
+}
+
+
+Foam::scalar Foam::fluidRegion::volume(const polyMesh& mesh) const
+{
+    switch (shape_)
+    {
+        case BOX:
+        {
+            scalar v = 0;
+            for (const boundBox& bb : boxes_) v += bb.volume();
+            return v;
+        }
+        case SPHERE:
+            return 4.0/3.0*constant::mathematical::pi*pow3(radius_);
+        case CYLINDER:
+            return constant::mathematical::pi*sqr(radius_)*mag(p2_ - p1_);
+        case CELLS:
+        {
+            const scalarField& V = mesh.cellVolumes();
+            scalar v = 0;
+            for (const label celli : cells_) v += V[celli];
+            return v;
+        }
+    }
+    return 0;
 }

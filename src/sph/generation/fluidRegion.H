@@ -63,6 +63,10 @@ public:
 
     //- Inside test; celli is the mesh cell holding p (-1 outside the mesh)
     bool contains(const point& p, const label celli) const;
+
+    //- Volume of the shape, not clipped to the mesh (overlapping boxes
+    //  counted twice): an upper bound for the particle-count estimate
+    scalar volume(const polyMesh& mesh) const;
 };
 
 } // End namespace Foam

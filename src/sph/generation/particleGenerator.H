@@ -39,6 +39,7 @@ Usage
 
 SourceFiles
     particleGenerator.C
+    particleGeneratorEstimate.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -49,6 +50,7 @@ SourceFiles
 #include "sphParticles.H"
 #include "fluidRegion.H"
 #include "PtrList.H"
+#include "Pair.H"
 
 namespace Foam
 {
@@ -80,6 +82,15 @@ public:
 
     //- Particle mass, rho0 dx^d
     scalar mass(const scalar rho0) const;
+
+    //- Estimated particle counts (fluid, walls) before generating: an
+    //  upper bound of the order of the count, cheap (no lattice is
+    //  built), so that a spacing far too fine is refused up front
+    Pair<scalar> estimate
+    (
+        const dictionary& fluidDict,
+        const dictionary* wallsDict
+    ) const;
 
     //- Append fluid particles; returns how many
     label fluid

@@ -48,6 +48,15 @@ class vtpSeriesWriter
 
 public:
 
+    //- Bytes per particle that a write holds on top of the particles:
+    //  the coordinates, six point-data arrays and one vertex cell (offset
+    //  and connectivity) per particle
+    static constexpr label bytesPerParticle()
+    {
+        return 2*sizeof(point) + 2*sizeof(scalar) + 3*sizeof(int)
+            + 2*sizeof(long long);
+    }
+
     vtpSeriesWriter(const Time& time, const word& cloudName);
 
     //- Write the particles at the current time and update the .pvd

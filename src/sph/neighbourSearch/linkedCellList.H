@@ -66,6 +66,12 @@ class linkedCellList
 
 public:
 
+    //- Bytes per particle (cellOf_, order_; cellStart_ is per grid cell)
+    static constexpr label bytesPerParticle()
+    {
+        return 2*sizeof(label);
+    }
+
     //- Grid over bb with cells at least radius wide. Directions flagged
     //  false in active get one cell (2D empty direction).
     linkedCellList

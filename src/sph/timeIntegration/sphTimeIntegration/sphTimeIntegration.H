@@ -84,6 +84,12 @@ public:
 
     sphTimeIntegration(const dictionary& dict, const scalar rhoRef);
 
+    //- Bytes per particle of the start-of-step copy (x0_, U0_, rho0_)
+    static constexpr label bytesPerParticle()
+    {
+        return sizeof(point) + sizeof(vector) + sizeof(scalar);
+    }
+
     static autoPtr<sphTimeIntegration> New
     (
         const dictionary& dict,

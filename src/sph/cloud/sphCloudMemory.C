@@ -1,0 +1,128 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Description
+    The guard before the big allocations: the particle count estimated from
+    the mesh, the spacing, the wall layers and the fluid regions, times the
+    bytes a particle needs at the peak of a step and a write, against the
+    memory the machine has available and the optional maxParticles.
+
+    Bytes per particle are summed from the per-particle fields of the
+    classes that hold them (state, rates, the integrator's start-of-step
+    copy, the neighbour search, the .vtp arrays of a write): 324 B in
+    double precision with 32-bit labels. The peak resident memory of
+    tutorials/damBreak grows by 317-339 B per particle between 6 432 and
+    124 232 particles (doc/benchmark.md), on top of about 80 MB for the
+    libraries and the mesh, which the process holds already when it checks.
+
+\*---------------------------------------------------------------------------*/
+
+#include "sphCloud.H"
+#include "sphCheck.H"
+#include "vtpSeriesWriter.H"
+#include "IFstream.H"
+#include <fstream>
+#include <string>
+
+namespace
+{
+    // Bytes this process can still allocate: MemAvailable of /proc/meminfo,
+    // lowered to the room left under a cgroup (v2) memory limit; negative
+    // when unknown
+    double availableBytes()
+    {
+        double avail = -1;
+        std::ifstream meminfo("/proc/meminfo");
+        std::string key;
+        double kB;
+        std::string unit;
+        while (meminfo >> key >> kB)
+        {
+            std::getline(meminfo, unit);
+            if (key == "MemAvailable:")
+            {
+                avail = 1024*kB;
+                break;
+            }
+        }
+
+        std::ifstream maxFile("/sys/fs/cgroup/memory.max");
+        std::ifstream curFile("/sys/fs/cgroup/memory.current");
+        std::string maxStr;
+        double current;
+        if (maxFile >> maxStr && maxStr != "max" && curFile >> current)
+        {
+            const double room = std::stod(maxStr) - current;
+            avail = avail < 0 ? room : std::min(avail, room);
+        }
+        return avail;
+    }
+
+    Foam::word megabytes(const double bytes)
+    {
+        return Foam::name(Foam::label(bytes/1048576.0 + 0.5)) + " MB";
+    }
+}
+
+
+Foam::label Foam::sphCloud::bytesPerParticle()
+{
+    return sphParticles::bytesPerParticle()
+        + sphRates::bytesPerParticle()
+        + sphTimeIntegration::bytesPerParticle()
+        + linkedCellList::bytesPerParticle();
+}
+
+
+Foam::label Foam::sphCloud::peakBytesPerParticle()
+{
+    // A write holds the .vtp arrays, the positions' cell list and one
+    // field copy (a vector at most) at a time
+    return bytesPerParticle() + vtpSeriesWriter::bytesPerParticle()
+        + sizeof(label) + sizeof(vector);
+}
+
+
+void Foam::sphCloud::checkMemory(const scalar nFluid, const scalar nWall) const
+{
+    const scalar n = nFluid + nWall;
+    const double bytes = n*peakBytesPerParticle();
+    const label maxParticles =
+        sphCheck::inRange<label>(dict_, "maxParticles", 1, labelMax/2, labelMax/2);
+
+    Info<< "sphCloud " << name() << ": about " << label(nFluid)
+        << " fluid and " << label(nWall) << " wall particles, "
+        << megabytes(bytes) << " (" << peakBytesPerParticle()
+        << " B/particle)" << endl;
+
+    if (n > maxParticles)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "particleSpacing " << params_.dx << " in " << dict_.name()
+            << " gives about " << n << " particles (" << nFluid
+            << " fluid, " << nWall << " wall), more than "
+            << (dict_.found("maxParticles") ? "maxParticles " : "the label limit ")
+            << maxParticles << nl
+            << "    allowed: at most maxParticles particles; a larger"
+            << " particleSpacing (the count goes as dx^-" << params_.nDim
+            << ") or a larger maxParticles" << exit(FatalIOError);
+    }
+
+    const double avail = availableBytes();
+    if (avail >= 0 && bytes > avail)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "particleSpacing " << params_.dx << " in " << dict_.name()
+            << " gives about " << n << " particles (" << nFluid
+            << " fluid, " << nWall << " wall), which need about "
+            << megabytes(bytes) << " (" << peakBytesPerParticle()
+            << " B/particle); the machine has " << megabytes(avail)
+            << " available" << nl
+            << "    allowed: particleSpacing >= "
+            << params_.dx*Foam::pow(bytes/avail, 1.0/params_.nDim)
+            << " on this machine" << exit(FatalIOError);
+    }
+}
