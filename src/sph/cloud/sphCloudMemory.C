@@ -24,6 +24,7 @@ Description
 #include "sphCheck.H"
 #include "vtpSeriesWriter.H"
 #include "IFstream.H"
+#include <cmath>
 #include <fstream>
 #include <string>
 
@@ -63,7 +64,7 @@ namespace
 
     Foam::word megabytes(const double bytes)
     {
-        return Foam::name(Foam::label(bytes/1048576.0 + 0.5)) + " MB";
+        return Foam::name(std::round(bytes/1048576.0)) + " MB";
     }
 }
 
@@ -93,23 +94,10 @@ void Foam::sphCloud::checkMemory(const scalar nFluid, const scalar nWall) const
     const label maxParticles =
         sphCheck::inRange<label>(dict_, "maxParticles", 1, labelMax/2, labelMax/2);
 
-    Info<< "sphCloud " << name() << ": about " << label(nFluid)
-        << " fluid and " << label(nWall) << " wall particles, "
+    Info<< "sphCloud " << name() << ": about " << nFluid
+        << " fluid and " << nWall << " wall particles, "
         << megabytes(bytes) << " (" << peakBytesPerParticle()
         << " B/particle)" << endl;
-
-    if (n > maxParticles)
-    {
-        FatalIOErrorInFunction(dict_)
-            << "particleSpacing " << params_.dx << " in " << dict_.name()
-            << " gives about " << n << " particles (" << nFluid
-            << " fluid, " << nWall << " wall), more than "
-            << (dict_.found("maxParticles") ? "maxParticles " : "the label limit ")
-            << maxParticles << nl
-            << "    allowed: at most maxParticles particles; a larger"
-            << " particleSpacing (the count goes as dx^-" << params_.nDim
-            << ") or a larger maxParticles" << exit(FatalIOError);
-    }
 
     const double avail = availableBytes();
     if (avail >= 0 && bytes > avail)
@@ -123,6 +111,22 @@ void Foam::sphCloud::checkMemory(const scalar nFluid, const scalar nWall) const
             << " available" << nl
             << "    allowed: particleSpacing >= "
             << params_.dx*Foam::pow(bytes/avail, 1.0/params_.nDim)
-            << " on this machine" << exit(FatalIOError);
+            << " on this machine (the count goes as dx^-" << params_.nDim
+            << ")" << exit(FatalIOError);
+    }
+
+    if (n > maxParticles)
+    {
+        const bool given = dict_.found("maxParticles");
+        FatalIOErrorInFunction(dict_)
+            << "particleSpacing " << params_.dx << " in " << dict_.name()
+            << " gives about " << n << " particles (" << nFluid
+            << " fluid, " << nWall << " wall), more than "
+            << (given ? "maxParticles " : "the limit of 32-bit labels ")
+            << maxParticles << nl
+            << "    allowed: particleSpacing >= "
+            << params_.dx*Foam::pow(n/maxParticles, 1.0/params_.nDim)
+            << (given ? ", or a larger maxParticles" : "")
+            << exit(FatalIOError);
     }
 }
