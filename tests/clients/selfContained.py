@@ -40,7 +40,7 @@ def offenders(root, files):
 def self_check():
     samples = {
         'a.sh': 'cp ../' + 'shared/validation/x.csv .\n',
-        'b.sh': 'v=${SPHFOAM_DIR}/../' + 'data\n',
+        'b.sh': 'v=${SPHFOAM_' + 'DIR}/../data\n',
         'c.py': "os.path.join(here, '..', '..', '" + "shared', 'validation')\n",
         'clean.sh': 'cp data/validation/x.csv .  # shared by the tutorials\n',
     }
