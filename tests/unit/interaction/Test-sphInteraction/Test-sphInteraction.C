@@ -13,17 +13,19 @@ Description
     The scene (2D, dx = 0.01, h = 1.3 dx): two layers of wall particles
     (7 per layer; the two in the middle of the top layer move, so that
     wall-fluid pairs have u_ab != 0) under a 4 x 4 block of fluid whose
-    bottom row sits dx/2 above the wall plane and whose top row is a free
-    surface. Positions are jittered by up to 0.15 dx, velocities by up to
+    bottom row sits 0.3 dx above the wall plane, within the wall force's
+    range, and whose top row is a free surface. Positions are jittered by up to 0.15 dx, velocities by up to
     0.1 m/s and densities by up to 0.5 % with a fixed pseudo-random
     sequence; p = B((rho/rho0)^7 - 1). The coefficients are large enough
     that every term moves the rates well above round-off: nu 1e-3 m^2/s,
     alpha 0.1, epsilon 0.3, delta 0.1, c0 20 m/s.
 
     A value passes when it is within 1e-11 of the reference, relative to
-    the largest magnitude of that quantity in the scene. The program first
+    the largest magnitude of that quantity in the scene. The program also
     checks that it can fail: a pressure changed by one part in 10^6 must
-    be detected in every combination.
+    be detected in every combination, and any two combinations that differ
+    in one model only must give different rates (so every term acts in the
+    scene).
 
     Test-sphInteraction DATA            compare (the suite)
     Test-sphInteraction DATA -write     write the references: only for a
@@ -87,12 +89,13 @@ sphParticles scene()
             );
         }
     }
-    // Fluid: 4 x 4 block from x = 1.5 dx, y = dx/2; free surface on top
+    // Fluid: 4 x 4 block from x = dx, y = 0.3 dx (the bottom row inside
+    // the wall force's range, r0 = dx); free surface on top
     for (label j = 0; j < 4; ++j)
     {
         for (label i = 0; i < 4; ++i)
         {
-            const point x0((1.5 + i)*dx, (0.5 + j)*dx, 0);
+            const point x0((1 + i)*dx, (0.3 + j)*dx, 0);
             const point x = x0 + 0.15*dx*vector(rnd(), rnd(), 0);
             P.append
             (
@@ -277,15 +280,18 @@ int main(int argc, char* argv[])
     Pperturbed.p[14] *= 1 + 1e-6;
 
     const wordList keys(sphInteraction::dictionaryConstructorTablePtr_->sortedToc());
+    List<List<FixedList<scalar, 7>>> all(keys.size());
     label nWritten = 0;
-    for (const word& key : keys)
+    forAll(keys, ki)
     {
+        const word& key = keys[ki];
         const wordList w(parts(key));
         sphParameters params(parameters(w[0]));
         const dictionary dict(caseDict(w));
         autoPtr<sphInteraction> I(sphInteraction::New(dict, params, true));
 
         const List<FixedList<scalar, 7>> c(columns(evaluate(*I, P)));
+        all[ki] = c;
         const fileName f(dataFile(dir, key));
         if (writing)
         {
@@ -293,6 +299,7 @@ int main(int argc, char* argv[])
             ++nWritten;
             continue;
         }
+
 
         const List<FixedList<scalar, 7>> ref(read(f));
         if (ref.empty())
@@ -321,6 +328,31 @@ int main(int argc, char* argv[])
         }
         SPH_CHECK(badP > 0);
     }
+
+    // Every model acts: combinations one model apart differ
+    label nPairs = 0;
+    forAll(keys, ki)
+    {
+        const wordList wi(parts(keys[ki]));
+        for (label kj = ki + 1; kj < keys.size(); ++kj)
+        {
+            const wordList wj(parts(keys[kj]));
+            label nDiff = 0;
+            forAll(wi, k) nDiff += (wi[k] != wj[k]);
+            if (nDiff != 1) continue;
+            ++nPairs;
+            scalar worst = 0;
+            const bool differ = compare(all[ki], all[kj], worst) > 0;
+            if (!differ)
+            {
+                Info<< "    " << keys[ki] << " and " << keys[kj]
+                    << " give the same rates: the scene does not exercise"
+                    << " the model that differs" << endl;
+            }
+            SPH_CHECK(differ);
+        }
+    }
+    Info<< nPairs << " pairs of combinations one model apart differ" << endl;
 
     if (writing)
     {

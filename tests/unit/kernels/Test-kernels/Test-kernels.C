@@ -9,7 +9,7 @@ Description
     - radial integral of W = 1 to 1e-6 (composite Simpson, 20000 intervals)
     - lattice sum sum_b V W_ab = 1 to 1e-3 on a fine lattice (dx = h/4)
     - zero sum of the gradient on a uniform lattice, and linear consistency
-      sum_b V (x_b - x_a) (x) grad_a W_ab = I, i.e. -I with x_a - x_b, to 1e-2
+      sum_b V (x_b - x_a) (x) grad_a W_ab = I, to 1e-2
     - compact support: W = dW/dr = 0 at and beyond the radius
     - gradW matches a central finite difference of W
 
@@ -67,8 +67,6 @@ void latticeChecks
     tensor I(tensor::I);
     if (nDim == 2) I.zz() = 0;
     SPH_CHECK_CLOSE(mag(moment - I), 0, tolGrad);
-    // The same with x_a - x_b: -I
-    SPH_CHECK_CLOSE(mag(-moment + I), 0, tolGrad);
 }
 
 
