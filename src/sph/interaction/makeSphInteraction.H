@@ -5,8 +5,10 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Description
-    Macros that compile and register weaklyCompressible combinations,
-    in the manner of makeThermo.H.
+    makeSphInteraction(kernel, viscosity, XSPH, wallForce, densityDiffusion)
+    compiles and registers one weaklyCompressible combination, in the
+    manner of makeThermo.H. The combinations compiled are listed, one line
+    each, in combinations/*.C: the one list there is.
 
 \*---------------------------------------------------------------------------*/
 
@@ -14,10 +16,6 @@ Description
 #define makeSphInteraction_H
 
 #include "weaklyCompressible.H"
-#include "viscosityPolicies.H"
-#include "xsphPolicies.H"
-#include "wallForcePolicies.H"
-#include "densityDiffusionPolicies.H"
 #include "addToRunTimeSelectionTable.H"
 
 #define makeSphInteraction(K, V, X, WF, DD)                                       \
@@ -49,18 +47,5 @@ Description
             dictionary                                                        \
         );                                                                    \
     }
-
-#define makeSphInteractionsXW(K, V, DD)                                       \
-    makeSphInteraction(K, V, none, none, DD)                                  \
-    makeSphInteraction(K, V, none, LennardJones, DD)                          \
-    makeSphInteraction(K, V, Monaghan, none, DD)                              \
-    makeSphInteraction(K, V, Monaghan, LennardJones, DD)
-
-//- All policy combinations of one kernel and density diffusion
-#define makeSphInteractions(K, DD)                                            \
-    makeSphInteractionsXW(K, none, DD)                                        \
-    makeSphInteractionsXW(K, laminar, DD)                                     \
-    makeSphInteractionsXW(K, artificial, DD)                                  \
-    makeSphInteractionsXW(K, laminarArtificial, DD)
 
 #endif

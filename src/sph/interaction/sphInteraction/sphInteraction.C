@@ -7,11 +7,65 @@ License
 
 #include "sphInteraction.H"
 #include "sphCheck.H"
+#include "OStringStream.H"
 
 namespace Foam
 {
     defineTypeNameAndDebug(sphInteraction, 0);
     defineRunTimeSelectionTable(sphInteraction, dictionary);
+}
+
+
+Foam::wordList Foam::sphInteraction::parts(const word& key)
+{
+    // weaklyCompressible<kernel,viscosity,XSPH,wallForce,densityDiffusion>
+    wordList w;
+    std::string cur;
+    for (const char c : key.substr(key.find('<') + 1))
+    {
+        if (c == ',' || c == '>') { w.append(word(cur)); cur.clear(); }
+        else cur += c;
+    }
+    return w;
+}
+
+
+void Foam::sphInteraction::printChoices(Ostream& os, const wordList& asked)
+{
+    static const char* families[5] =
+        {"kernel", "viscosity", "XSPH", "wallForce", "densityDiffusion"};
+
+    const wordList keys(dictionaryConstructorTablePtr_->sortedToc());
+
+    // The names each family has, from the compiled combinations
+    List<DynamicList<word>> names(5);
+    label nearest = labelMax;
+    for (const word& key : keys)
+    {
+        const wordList w(parts(key));
+        label d = 0;
+        forAll(w, k)
+        {
+            if (!names[k].found(w[k])) names[k].append(w[k]);
+            d += (w[k] != asked[k]);
+        }
+        nearest = min(nearest, d);
+    }
+    for (label k = 0; k < 5; ++k)
+    {
+        os  << "    " << families[k] << ": " << names[k] << nl;
+    }
+
+    os  << nl << "The compiled combinations nearest to it (" << nearest
+        << " model(s) apart; the list is interaction/combinations/*.C):"
+        << nl;
+    for (const word& key : keys)
+    {
+        const wordList w(parts(key));
+        label d = 0;
+        forAll(w, k) d += (w[k] != asked[k]);
+        if (d == nearest) os << "    " << key.c_str() << nl;
+    }
 }
 
 
@@ -65,18 +119,19 @@ Foam::autoPtr<Foam::sphInteraction> Foam::sphInteraction::New
 
     if (!cstrIter.found())
     {
+        const wordList asked
+        ({
+            kernel, viscosity, word(xsph ? "XSPH" : "none"), wallForce,
+            diffusion
+        });
+        OStringStream choices;
+        printChoices(choices, asked);
         FatalIOErrorInFunction(dict)
             << "Unknown combination kernel " << kernel << ", viscosity "
             << viscosity << ", XSPH " << (xsph ? "on" : "off")
             << ", wallForce " << wallForce
-            << ", densityDiffusion " << diffusion << nl
-            << "    kernel:    " << wordList({"cubicSpline", "wendlandC2", "quinticSpline"}) << nl
-            << "    viscosity: " << wordList({"none", "laminar", "artificial", "laminarArtificial"}) << nl
-            << "    wallForce: " << wordList({"none", "LennardJones"}) << nl
-            << "    densityDiffusion: " << wordList({"none", "deltaSPH"}) << nl
-            << nl << "Compiled combinations:" << nl
-            << dictionaryConstructorTablePtr_->sortedToc()
-            << exit(FatalIOError);
+            << ", densityDiffusion " << diffusion << " in " << dict.name()
+            << nl << choices.str().c_str() << exit(FatalIOError);
     }
 
     Info<< "sphInteraction: " << name << endl;

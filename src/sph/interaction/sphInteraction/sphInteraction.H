@@ -16,8 +16,9 @@ Description
 
         weaklyCompressible<kernel,viscosity,XSPH|none,wallForce,densityDiffusion>
 
-    from constant/sphProperties and looks it up; sphInteractions*.C is the
-    one list of compiled combinations.
+    from constant/sphProperties and looks it up; combinations/*.C is the
+    one list of compiled combinations (one line each), and a combination
+    not listed is a fatal error naming the nearest listed ones.
 
 Usage
     \verbatim
@@ -59,6 +60,14 @@ public:
         (const dictionary& dict, sphParameters& params),
         (dict, params)
     );
+
+    //- kernel, viscosity, XSPH, wallForce, densityDiffusion of a key of
+    //  the selection table
+    static wordList parts(const word& key);
+
+    //- The names of each family and the compiled combinations fewest
+    //  models away from asked (the five parts)
+    static void printChoices(Ostream& os, const wordList& asked);
 
     static autoPtr<sphInteraction> New
     (

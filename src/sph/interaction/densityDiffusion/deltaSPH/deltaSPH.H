@@ -1,0 +1,86 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::sphDensityDiffusion::deltaSPH
+
+Description
+    Density diffusion in the continuity equation (delta-SPH), compile-time
+    policies of weaklyCompressible. Continuity alone lets the density of
+    weakly compressible SPH drift into high-frequency noise that grows into
+    spurious pressures, worst after impacts. Molteni & Colagrossi (2009)
+    add a diffusive term, here with the hydrostatic correction of Fourtakas
+    et al. (2019) so that the still-water density gradient is not diffused
+    away:
+
+        drho_a/dt += delta h c0 sum_b psi_ab . grad_a W_ab m_b/rho_b
+        psi_ab     = 2 (rho_b - rho_a - rhoH_ba) (x_b - x_a)/|x_ab|^2
+        rhoH_ba    = rho0 g.(x_b - x_a)/c0^2
+
+    (the hydrostatic density difference of the linearised equation of
+    state), over fluid neighbours only: wall particles keep their
+    continuity density. delta = 0.1 is the usual choice; none costs nothing.
+
+Usage
+    \verbatim
+        densityDiffusion  deltaSPH;
+        deltaSPHCoeffs    { delta 0.1; }     // 0 <= delta <= 1
+    \endverbatim
+
+SourceFiles
+    deltaSPHI.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphDensityDiffusion_deltaSPH_H
+#define sphDensityDiffusion_deltaSPH_H
+
+#include "dictionary.H"
+#include "sphParameters.H"
+#include "sphCheck.H"
+
+namespace Foam
+{
+namespace sphDensityDiffusion
+{
+
+struct deltaSPH
+{
+    static const char* typeName() { return "deltaSPH"; }
+    static constexpr bool enabled = true;
+
+    //- delta h c0
+    scalar coeff_;
+
+    //- rho0 g/c0^2: hydrostatic density gradient
+    vector rhoHGrad_;
+
+    deltaSPH(const dictionary& dict, const sphParameters& params)
+    :
+        coeff_
+        (
+            sphCheck::inRange<scalar>
+            (
+                dict.optionalSubDict("deltaSPHCoeffs"), "delta", 0, 1, 0.1
+            )*params.h*params.c0
+        ),
+        rhoHGrad_(params.rho0*params.g/sqr(params.c0))
+    {}
+
+    //- Contribution to drho_a/dt; rab = x_a - x_b, F: grad_a W = F rab
+    inline scalar term
+    (
+        const scalar mb, const scalar rhoA, const scalar rhoB,
+        const vector& rab, const scalar F
+    ) const;
+};
+
+} // End namespace sphDensityDiffusion
+} // End namespace Foam
+
+#include "deltaSPHI.H"
+
+#endif

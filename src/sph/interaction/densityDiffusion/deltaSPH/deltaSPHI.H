@@ -1,0 +1,16 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+\*---------------------------------------------------------------------------*/
+
+inline Foam::scalar Foam::sphDensityDiffusion::deltaSPH::term
+(
+    const scalar mb, const scalar rhoA, const scalar rhoB,
+    const vector& rab, const scalar F
+) const
+{
+    // psi . grad W = -2 (rho_b - rho_a - rhoH_ba) F, rhoH_ba = -rhoHGrad.rab
+    return -2*coeff_*(rhoB - rhoA + (rhoHGrad_ & rab))*F*mb/rhoB;
+}

@@ -1,0 +1,53 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::sphDensityDiffusion::none
+
+Description
+    No density diffusion: continuity alone (the paper's set).
+
+Usage
+    \verbatim
+        densityDiffusion   none;
+    \endverbatim
+
+SourceFiles
+    noDensityDiffusionI.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphDensityDiffusion_noDensityDiffusion_H
+#define sphDensityDiffusion_noDensityDiffusion_H
+
+#include "dictionary.H"
+#include "sphParameters.H"
+#include "sphCheck.H"
+
+namespace Foam
+{
+namespace sphDensityDiffusion
+{
+
+struct none
+{
+    static const char* typeName() { return "none"; }
+    static constexpr bool enabled = false;
+
+    none(const dictionary&, const sphParameters&) {}
+
+    inline scalar term
+    (
+        const scalar, const scalar, const scalar, const vector&, const scalar
+    ) const;
+};
+
+} // End namespace sphDensityDiffusion
+} // End namespace Foam
+
+#include "noDensityDiffusionI.H"
+
+#endif

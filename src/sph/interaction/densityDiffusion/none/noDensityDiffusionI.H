@@ -1,0 +1,14 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+\*---------------------------------------------------------------------------*/
+
+inline Foam::scalar Foam::sphDensityDiffusion::none::term
+(
+    const scalar, const scalar, const scalar, const vector&, const scalar
+) const
+{
+    return 0;
+}

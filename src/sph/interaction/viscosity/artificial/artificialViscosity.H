@@ -1,0 +1,78 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::sphViscosity::artificial
+
+Description
+    Artificial viscosity of Monaghan (1992) on the acceleration of particle
+    a from neighbour b (rab = x_a - x_b, uab = u_a - u_b, F = (1/r) dW/dr):
+
+        a_a -= m_b Pi_ab F rab,
+        Pi_ab = -alpha c0 h (uab.rab)/((r^2 + 0.01 h^2) rhoBar_ab)  if uab.rab < 0
+
+    It adds a viscosity of about alpha h c0/8 (2D).
+
+Usage
+    \verbatim
+        viscosity        artificial;
+        artificialCoeffs { alpha 0.01; }    // 0 <= alpha <= 1
+    \endverbatim
+
+SourceFiles
+    artificialViscosityI.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphViscosity_artificialViscosity_H
+#define sphViscosity_artificialViscosity_H
+
+#include "dictionary.H"
+#include "sphParameters.H"
+#include "sphCheck.H"
+
+namespace Foam
+{
+namespace sphViscosity
+{
+
+struct artificial
+{
+    static const char* typeName() { return "artificial"; }
+    static constexpr bool enabled = true;
+
+    scalar alphaCh_;
+    scalar eta2_;
+    scalar h_;
+
+    artificial(const dictionary& dict, const sphParameters& params)
+    :
+        alphaCh_
+        (
+            sphCheck::inRange<scalar>
+            (
+                dict.optionalSubDict("artificialCoeffs"), "alpha", 0, 1, 0.01
+            )*params.c0*params.h
+        ),
+        eta2_(0.01*sqr(params.h)),
+        h_(params.h)
+    {}
+
+    scalar nu() const { return 0; }
+
+    inline vector accel
+    (
+        const scalar mb, const scalar rhoA, const scalar rhoB,
+        const vector& rab, const vector& uab, const scalar r2, const scalar F
+    ) const;
+};
+
+} // End namespace sphViscosity
+} // End namespace Foam
+
+#include "artificialViscosityI.H"
+
+#endif

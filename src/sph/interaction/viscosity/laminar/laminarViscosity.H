@@ -1,0 +1,74 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::sphViscosity::laminar
+
+Description
+    Laminar viscous term of Morris, Fox & Zhu (1997), the paper's eq. 8
+    viscous term, on the acceleration of particle a from neighbour b (F is
+    (1/r) dW/dr, negative; uab = u_a - u_b):
+
+        a_a += m_b (mu_a + mu_b)/(rho_a rho_b) F uab,  mu = rho nu
+
+Usage
+    \verbatim
+        viscosity       laminar;
+        laminarCoeffs   { nu 1e-6; }        // 0 <= nu <= 1e3 m^2/s
+    \endverbatim
+
+SourceFiles
+    laminarViscosityI.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphViscosity_laminarViscosity_H
+#define sphViscosity_laminarViscosity_H
+
+#include "dictionary.H"
+#include "sphParameters.H"
+#include "sphCheck.H"
+
+namespace Foam
+{
+namespace sphViscosity
+{
+
+struct laminar
+{
+    static const char* typeName() { return "laminar"; }
+    static constexpr bool enabled = true;
+
+    scalar nu_;
+
+    laminar(const dictionary& dict, sphParameters& params)
+    :
+        nu_
+        (
+            sphCheck::inRange<scalar>
+            (
+                dict.optionalSubDict("laminarCoeffs"), "nu", 0, 1e3
+            )
+        )
+    {
+        params.nu = nu_;
+    }
+
+    scalar nu() const { return nu_; }
+
+    inline vector accel
+    (
+        const scalar mb, const scalar rhoA, const scalar rhoB,
+        const vector& rab, const vector& uab, const scalar r2, const scalar F
+    ) const;
+};
+
+} // End namespace sphViscosity
+} // End namespace Foam
+
+#include "laminarViscosityI.H"
+
+#endif

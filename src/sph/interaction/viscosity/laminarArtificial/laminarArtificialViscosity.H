@@ -1,0 +1,65 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::sphViscosity::laminarArtificial
+
+Description
+    The sum of the laminar term (laminarViscosity.H) and Monaghan's
+    artificial viscosity (artificialViscosity.H).
+
+Usage
+    \verbatim
+        viscosity        laminarArtificial;
+        laminarCoeffs    { nu 1e-6; }
+        artificialCoeffs { alpha 0.01; }
+    \endverbatim
+
+SourceFiles
+    laminarArtificialViscosityI.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphViscosity_laminarArtificialViscosity_H
+#define sphViscosity_laminarArtificialViscosity_H
+
+#include "laminarViscosity.H"
+#include "artificialViscosity.H"
+
+namespace Foam
+{
+namespace sphViscosity
+{
+
+struct laminarArtificial
+{
+    static const char* typeName() { return "laminarArtificial"; }
+    static constexpr bool enabled = true;
+
+    laminar lam_;
+    artificial art_;
+
+    laminarArtificial(const dictionary& dict, sphParameters& params)
+    :
+        lam_(dict, params),
+        art_(dict, params)
+    {}
+
+    scalar nu() const { return lam_.nu(); }
+
+    inline vector accel
+    (
+        const scalar mb, const scalar rhoA, const scalar rhoB,
+        const vector& rab, const vector& uab, const scalar r2, const scalar F
+    ) const;
+};
+
+} // End namespace sphViscosity
+} // End namespace Foam
+
+#include "laminarArtificialViscosityI.H"
+
+#endif

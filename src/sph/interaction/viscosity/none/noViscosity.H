@@ -1,0 +1,56 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::sphViscosity::none
+
+Description
+    No viscous term: enabled = false, so the pair loop has none at all.
+
+Usage
+    \verbatim
+        viscosity   none;
+    \endverbatim
+
+SourceFiles
+    noViscosityI.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphViscosity_noViscosity_H
+#define sphViscosity_noViscosity_H
+
+#include "dictionary.H"
+#include "sphParameters.H"
+#include "sphCheck.H"
+
+namespace Foam
+{
+namespace sphViscosity
+{
+
+struct none
+{
+    static const char* typeName() { return "none"; }
+    static constexpr bool enabled = false;
+
+    none(const dictionary&, sphParameters&) {}
+
+    scalar nu() const { return 0; }
+
+    inline vector accel
+    (
+        const scalar, const scalar, const scalar,
+        const vector&, const vector&, const scalar, const scalar
+    ) const;
+};
+
+} // End namespace sphViscosity
+} // End namespace Foam
+
+#include "noViscosityI.H"
+
+#endif

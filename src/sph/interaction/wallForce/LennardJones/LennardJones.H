@@ -1,0 +1,87 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::sphWallForce::LennardJones
+
+Description
+    LennardJones (Monaghan 1994; the paper's eq. 12), per unit mass:
+
+        f_ab = D [(r0/r)^p1 - (r0/r)^p2] rab/r^2    for r < r0, else 0
+
+    The paper prints the condition inverted (r0/r <= 1, which would attract
+    every particle farther than r0); Monaghan's form acts only inside r0.
+    r0 defaults to the initial spacing dx, p1 = 12, p2 = 6 (paper; Monaghan
+    1994 uses p1 = 12, p2 = 4) and D to 5 g H (Monaghan 1994, where H is the
+    initial fluid height: the square of the largest expected speed with a
+    margin, 2.5 times the dam-break bound (sqrt(2 g H))^2).
+
+Usage
+    \verbatim
+        wallForce           LennardJones;
+        LennardJonesCoeffs  { p1 12; p2 6; }   // optional: D, r0
+    \endverbatim
+
+SourceFiles
+    LennardJonesI.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphWallForce_LennardJones_H
+#define sphWallForce_LennardJones_H
+
+#include "dictionary.H"
+#include "sphParameters.H"
+#include "sphCheck.H"
+
+namespace Foam
+{
+namespace sphWallForce
+{
+
+struct LennardJones
+{
+    static const char* typeName() { return "LennardJones"; }
+    static constexpr bool enabled = true;
+
+    scalar D_;
+    scalar r0_;
+    scalar r02_;
+    label p1_;
+    label p2_;
+
+    LennardJones(const dictionary& dict, const sphParameters& params)
+    {
+        const dictionary& c = dict.optionalSubDict("LennardJonesCoeffs");
+        p1_ = sphCheck::inRange<label>(c, "p1", 2, 24, 12);
+        p2_ = sphCheck::inRange<label>(c, "p2", 1, p1_ - 1, 6);
+        r0_ = sphCheck::positive<scalar>(c, "r0", params.dx);
+        const scalar Ddefault = 5*mag(params.g)*params.fluidHeight;
+        D_ = c.found("D") ? sphCheck::positive<scalar>(c, "D") : Ddefault;
+        if (!(D_ > 0))
+        {
+            FatalIOErrorInFunction(c)
+                << "LennardJones: D = 5 g H is 0 (no gravity or no fluid"
+                << " height); give D > 0 in " << c.name() << exit(FatalIOError);
+        }
+        r02_ = r0_*r0_;
+        Info<< "wallForce LennardJones: D = " << D_
+            << (c.found("D") ? " (given)" : " = 5 g H (Monaghan 1994)")
+            << ", r0 = " << r0_ << ", p1 = " << p1_ << ", p2 = " << p2_
+            << endl;
+    }
+
+    static inline scalar ipow(scalar x, label n);
+
+    inline vector accel(const vector& rab, const scalar r2) const;
+};
+
+} // End namespace sphWallForce
+} // End namespace Foam
+
+#include "LennardJonesI.H"
+
+#endif

@@ -1,0 +1,52 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::sphWallForce::none
+
+Description
+    No repulsive wall force: the dynamic boundary particles push back
+    through their pressure alone. Selected automatically when a case has no
+    wall particles.
+
+Usage
+    \verbatim
+        wallForce   none;
+    \endverbatim
+
+SourceFiles
+    noWallForceI.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphWallForce_noWallForce_H
+#define sphWallForce_noWallForce_H
+
+#include "dictionary.H"
+#include "sphParameters.H"
+#include "sphCheck.H"
+
+namespace Foam
+{
+namespace sphWallForce
+{
+
+struct none
+{
+    static const char* typeName() { return "none"; }
+    static constexpr bool enabled = false;
+
+    none(const dictionary&, const sphParameters&) {}
+
+    inline vector accel(const vector&, const scalar) const;
+};
+
+} // End namespace sphWallForce
+} // End namespace Foam
+
+#include "noWallForceI.H"
+
+#endif

@@ -1,0 +1,15 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+\*---------------------------------------------------------------------------*/
+
+inline Foam::vector Foam::sphWallForce::none::accel
+(
+    const vector&,
+    const scalar
+) const
+{
+    return Zero;
+}

@@ -1,0 +1,70 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::sphXsph::XSPH
+
+Description
+    XSPH velocity smoothing (Monaghan 1989): particles move with
+
+        dx_a/dt = u_a + epsilon sum_b (2 m_b/(rho_a + rho_b)) (u_b - u_a) W_ab
+
+    epsilon = 0.03 is the paper's choice; large values make particles
+    "explode" (the paper), hence 0 <= epsilon <= 0.5.
+
+Usage
+    \verbatim
+        XSPH        { epsilon 0.03; }       // 0 <= epsilon <= 0.5
+    \endverbatim
+
+SourceFiles
+    XSPHI.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphXsph_XSPH_H
+#define sphXsph_XSPH_H
+
+#include "dictionary.H"
+#include "sphParameters.H"
+#include "sphCheck.H"
+
+namespace Foam
+{
+namespace sphXsph
+{
+
+struct XSPH
+{
+    static const char* typeName() { return "XSPH"; }
+    static constexpr bool enabled = true;
+
+    scalar epsilon_;
+
+    XSPH(const dictionary& dict, const sphParameters&)
+    :
+        epsilon_
+        (
+            sphCheck::inRange<scalar>(dict.subDict("XSPH"), "epsilon", 0, 0.5)
+        )
+    {}
+
+    scalar epsilon() const { return epsilon_; }
+
+    //- Contribution before the factor epsilon; uab = u_a - u_b
+    inline vector term
+    (
+        const scalar mb, const scalar rhoA, const scalar rhoB,
+        const vector& uab, const scalar W
+    ) const;
+};
+
+} // End namespace sphXsph
+} // End namespace Foam
+
+#include "XSPHI.H"
+
+#endif
