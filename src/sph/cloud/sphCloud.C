@@ -54,19 +54,14 @@ void Foam::sphCloud::readResolution()
             << " < " << 0.5*cmptMax(bb.span()) << exit(FatalIOError);
     }
 
-    params_.kernel = dict_.getOrDefault<word>("kernel", "cubicSpline");
-    kernel_ = sphKernel::New(params_.kernel, params_.h, params_.nDim, dict_);
+    // The kernel is read here, once; the pair loop takes its name
+    const word kernelName(dict_.getOrDefault<word>("kernel", "cubicSpline"));
+    kernel_ = sphKernel::New(kernelName, params_.h, params_.nDim, dict_);
     if (!(kernel_->W(0) > 0))
     {
         FatalIOErrorInFunction(dict_)
-            << "kernel " << params_.kernel << " is not defined in "
+            << "kernel " << kernelName << " is not defined in "
             << params_.nDim << "D" << exit(FatalIOError);
-    }
-
-    const word visc(dict_.getOrDefault<word>("viscosity", "laminar"));
-    if (visc == "laminar" || visc == "laminarArtificial")
-    {
-        params_.nu = dict_.optionalSubDict("laminarCoeffs").get<scalar>("nu");
     }
 
     wallLayers_ =
@@ -101,13 +96,15 @@ void Foam::sphCloud::generate()
     }
     const Pair<scalar> n
     (
-        gen.estimate(dict_.subDict("fluid"), dict_.findDict("walls"))
+        gen.estimate(dict_.subDict("fluid"), dict_.findDict("walls"), wallLayers_)
     );
     checkMemory(n.first(), n.second());
-    gen.fluid(dict_.subDict("fluid"), params_.rho0, particles_);
+
+    // Unit density, so mass = volume, until the equation of state gives rho0
+    gen.fluid(dict_.subDict("fluid"), 1, particles_);
     if (dict_.found("walls"))
     {
-        gen.walls(dict_.subDict("walls"), params_.rho0, particles_);
+        gen.walls(dict_.subDict("walls"), wallLayers_, 1, particles_);
     }
     forAll(particles_.origId, i)
     {
@@ -208,13 +205,6 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     }
     params_.g = g_;
 
-    // Reference density before the particles (their mass needs it)
-    params_.rho0 =
-        dict_.optionalSubDict
-        (
-            dict_.getOrDefault<word>("equationOfState", "Tait") + "Coeffs"
-        ).getOrDefault<scalar>("rho0", 1000);
-
     const bool restart = readParticles();
     if (!restart)
     {
@@ -234,7 +224,18 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
         params_.fluidHeight =
             particleGenerator::fluidHeight(particles_, g_, params_.dx);
     }
+    // The equation of state reads g and the fluid height and gives rho0
+    // and c0: the parameters are complete before any pair-loop model
     eos_ = equationOfState::New(dict_, params_);
+    params_.rho0 = eos_->rho0();
+    params_.c0 = eos_->c0();
+    if (!restart)
+    {
+        // Generated at unit density: mass = rho0 x volume, and rho0 where
+        // the hydrostatic start leaves the density (walls above the water)
+        for (scalar& m : particles_.m) m *= params_.rho0;
+        particles_.rho = params_.rho0;
+    }
 
     motion_ = wallMotion::New(mesh, dict_);
     if (motion_)
@@ -252,7 +253,8 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     eos_->pressure(particles_.rho, particles_.p);
 
     const bool haveWalls = particles_.count(sphParticles::FLUID) < particles_.size();
-    interaction_ = sphInteraction::New(dict_, params_, haveWalls);
+    interaction_ = sphInteraction::New(dict_, params_, kernel_->type(), haveWalls);
+    eos_->checkViscousBound(interaction_->nu(), params_.fluidHeight);
     integrator_ = sphTimeIntegration::New(dict_, params_.rho0);
 
     // Grid over the mesh and the wall layers behind it
@@ -272,7 +274,7 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
         << particles_.count(sphParticles::WALL) << " wall, "
         << particles_.count(sphParticles::MOVING_WALL) << " moving wall), "
         << params_.nDim << "D, dx " << params_.dx << ", h " << params_.h
-        << ", kernel " << params_.kernel << ", c0 " << params_.c0
+        << ", kernel " << kernel_->type() << ", c0 " << params_.c0
         << ", " << bytesPerParticle() << " bytes/particle" << nl << endl;
 
     if (!restart)

@@ -8,8 +8,12 @@ Class
     Foam::sphParameters
 
 Description
-    Case-wide constants the models are built from: resolution, dimension,
-    reference density and sound speed, gravity, initial fluid height.
+    Case-wide constants the pair-loop models are built from: resolution,
+    dimension, gravity, initial fluid height, and the reference density and
+    sound speed that the equation of state gives. sphCloud fills it once,
+    before any model that takes it exists; models take it const and read
+    their own coefficients from the dictionary (each keyword once, by its
+    owner), so no construction order can change what a model sees.
 
 \*---------------------------------------------------------------------------*/
 
@@ -33,26 +37,17 @@ struct sphParameters
     //- Number of solution dimensions (2 or 3)
     label nDim = 3;
 
-    //- Reference density
-    scalar rho0 = 1000;
-
-    //- Reference speed of sound (set by the equation of state)
-    scalar c0 = 0;
-
     //- Gravity
     vector g = Zero;
 
     //- Initial height of the fluid along -g
     scalar fluidHeight = 0;
 
-    //- Characteristic speed, default sqrt(2 g H)
-    scalar U0 = 0;
+    //- Reference density (of the equation of state)
+    scalar rho0 = 1000;
 
-    //- Kinematic viscosity of the laminar model (0 when none)
-    scalar nu = 0;
-
-    //- Kernel name
-    word kernel;
+    //- Reference speed of sound (of the equation of state)
+    scalar c0 = 0;
 };
 
 } // End namespace Foam

@@ -326,13 +326,13 @@ Foam::label Foam::particleGenerator::fluid
 Foam::label Foam::particleGenerator::walls
 (
     const dictionary& wallsDict,
+    const label layers,
     const scalar rho0,
     sphParticles& particles
 ) const
 {
     const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
     const wordList names(wallsDict.get<wordList>("patches"));
-    const label layers = sphCheck::inRange<label>(wallsDict, "layers", 1, 10, 4);
     const scalar m = mass(rho0);
     const scalar tol = 1e-6*mag(meshBounds_.span());
 

@@ -89,7 +89,8 @@ public:
     Pair<scalar> estimate
     (
         const dictionary& fluidDict,
-        const dictionary* wallsDict
+        const dictionary* wallsDict,
+        const label layers
     ) const;
 
     //- Append fluid particles; returns how many
@@ -100,10 +101,12 @@ public:
         sphParticles& particles
     ) const;
 
-    //- Append wall particles of the named patches; returns how many
+    //- Append layers rows of wall particles behind the named patches;
+    //  returns how many
     label walls
     (
         const dictionary& wallsDict,
+        const label layers,
         const scalar rho0,
         sphParticles& particles
     ) const;

@@ -24,7 +24,8 @@ Description
 Foam::Pair<Foam::scalar> Foam::particleGenerator::estimate
 (
     const dictionary& fluidDict,
-    const dictionary* wallsDict
+    const dictionary* wallsDict,
+    const label layers
 ) const
 {
     // Per unit thickness in 2D
@@ -58,7 +59,6 @@ Foam::Pair<Foam::scalar> Foam::particleGenerator::estimate
     if (wallsDict)
     {
         const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
-        const label layers = wallsDict->getOrDefault<label>("layers", 4);
         const scalar depth = layers*dx_;
         for (const word& name : wallsDict->get<wordList>("patches"))
         {

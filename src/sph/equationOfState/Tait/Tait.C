@@ -19,7 +19,7 @@ namespace equationsOfState
 }
 
 
-Foam::equationsOfState::Tait::Tait(const dictionary& dict, sphParameters& params)
+Foam::equationsOfState::Tait::Tait(const dictionary& dict, const sphParameters& params)
 :
     equationOfState(typeName, dict, params),
     gamma_(sphCheck::inRange<scalar>(coeffs_, "gamma", 1, 10, 7)),

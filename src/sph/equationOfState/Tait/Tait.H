@@ -46,7 +46,7 @@ public:
 
     TypeName("Tait");
 
-    Tait(const dictionary& dict, sphParameters& params);
+    Tait(const dictionary& dict, const sphParameters& params);
 
     virtual scalar p(const scalar rho) const;
     virtual scalar rho(const scalar p) const;

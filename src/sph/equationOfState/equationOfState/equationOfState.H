@@ -18,7 +18,11 @@ Description
         c0^2 = max(U0^2/delta, nu U0/(L delta), |g| L/delta)
 
     with delta the allowed density variation (default 0.01), L the initial
-    fluid height and U0 = sqrt(2 |g| L) unless given.
+    fluid height and U0 = sqrt(2 |g| L) unless given. The viscosity nu is
+    the pair loop's, which is built after the equation of state (its
+    artificial viscosity and density diffusion need c0): the estimate takes
+    the first and last bounds, and checkViscousBound() stops a case whose
+    viscous bound is the largest (none of the tutorials comes near it).
 
 Usage
     \verbatim
@@ -57,6 +61,11 @@ protected:
     scalar rho0_;
     scalar c0_;
 
+    //- Characteristic speed and density variation of Liu's estimate (0
+    //  when c0 is given)
+    scalar U0_;
+    scalar delta_;
+
 public:
 
     TypeName("equationOfState");
@@ -66,28 +75,32 @@ public:
         autoPtr,
         equationOfState,
         dictionary,
-        (const dictionary& dict, sphParameters& params),
+        (const dictionary& dict, const sphParameters& params),
         (dict, params)
     );
 
-    //- Reads rho0 and c0 (or estimates c0) and stores them in params
+    //- Reads rho0 and c0, or estimates c0 from g and the fluid height
     equationOfState
     (
         const word& type,
         const dictionary& dict,
-        sphParameters& params
+        const sphParameters& params
     );
 
     static autoPtr<equationOfState> New
     (
         const dictionary& dict,
-        sphParameters& params
+        const sphParameters& params
     );
 
     virtual ~equationOfState() = default;
 
     scalar rho0() const { return rho0_; }
     scalar c0() const { return c0_; }
+
+    //- Fatal when c0 was estimated and lies below Liu's viscous bound
+    //  sqrt(nu U0/(L delta)) for the viscosity nu of the pair loop
+    void checkViscousBound(const scalar nu, const scalar L) const;
 
     virtual scalar p(const scalar rho) const = 0;
 

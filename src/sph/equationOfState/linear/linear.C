@@ -18,7 +18,7 @@ namespace equationsOfState
 }
 
 
-Foam::equationsOfState::linear::linear(const dictionary& dict, sphParameters& params)
+Foam::equationsOfState::linear::linear(const dictionary& dict, const sphParameters& params)
 :
     equationOfState(typeName, dict, params),
     c02_(sqr(c0_))

@@ -42,7 +42,7 @@ public:
 
     TypeName("linear");
 
-    linear(const dictionary& dict, sphParameters& params);
+    linear(const dictionary& dict, const sphParameters& params);
 
     virtual scalar p(const scalar rho) const { return c02_*(rho - rho0_); }
     virtual scalar rho(const scalar p) const { return rho0_ + p/c02_; }

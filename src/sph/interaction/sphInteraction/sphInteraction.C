@@ -8,6 +8,8 @@ License
 #include "sphInteraction.H"
 #include "sphCheck.H"
 #include "OStringStream.H"
+#include "XSPH.H"
+#include "deltaSPH.H"
 
 namespace Foam
 {
@@ -72,20 +74,15 @@ void Foam::sphInteraction::printChoices(Ostream& os, const wordList& asked)
 Foam::autoPtr<Foam::sphInteraction> Foam::sphInteraction::New
 (
     const dictionary& dict,
-    sphParameters& params,
+    const sphParameters& params,
+    const word& kernel,
     const bool haveWalls
 )
 {
-    const word kernel(dict.getOrDefault<word>("kernel", "cubicSpline"));
     const word viscosity(dict.getOrDefault<word>("viscosity", "laminar"));
 
-    bool xsph = false;
-    if (dict.found("XSPH"))
-    {
-        xsph =
-            sphCheck::inRange<scalar>(dict.subDict("XSPH"), "epsilon", 0, 0.5)
-          > 0;
-    }
+    // epsilon 0 or delta 0: the loop without the term
+    const bool xsph = sphXsph::XSPH::readEpsilon(dict) > 0;
 
     word wallForce(dict.getOrDefault<word>("wallForce", "LennardJones"));
     if (!haveWalls && wallForce != "none")
@@ -95,15 +92,11 @@ Foam::autoPtr<Foam::sphInteraction> Foam::sphInteraction::New
         wallForce = "none";
     }
 
-    // delta 0 is no diffusion: select the loop without the term
     word diffusion(dict.getOrDefault<word>("densityDiffusion", "none"));
     if
     (
         diffusion == "deltaSPH"
-     && sphCheck::inRange<scalar>
-        (
-            dict.optionalSubDict("deltaSPHCoeffs"), "delta", 0, 1, 0.1
-        ) == 0
+     && sphDensityDiffusion::deltaSPH::readDelta(dict) == 0
     )
     {
         diffusion = "none";

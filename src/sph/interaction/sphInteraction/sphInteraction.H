@@ -57,7 +57,7 @@ public:
         autoPtr,
         sphInteraction,
         dictionary,
-        (const dictionary& dict, sphParameters& params),
+        (const dictionary& dict, const sphParameters& params),
         (dict, params)
     );
 
@@ -69,10 +69,13 @@ public:
     //  models away from asked (the five parts)
     static void printChoices(Ostream& os, const wordList& asked);
 
+    //- The combination the dictionary selects, with the kernel the cloud
+    //  read (kernel is read once, by the cloud's sphKernel)
     static autoPtr<sphInteraction> New
     (
         const dictionary& dict,
-        sphParameters& params,
+        const sphParameters& params,
+        const word& kernel,
         const bool haveWalls
     );
 

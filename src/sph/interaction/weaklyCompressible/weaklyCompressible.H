@@ -58,7 +58,7 @@ public:
 
     TypeName("weaklyCompressible");
 
-    weaklyCompressible(const dictionary& dict, sphParameters& params)
+    weaklyCompressible(const dictionary& dict, const sphParameters& params)
     :
         kernel_(params.h, params.nDim),
         viscosity_(dict, params),

@@ -90,13 +90,12 @@ int main(int argc, char* argv[])
     )
     {
         Info<< type << endl;
-        sphParameters params(parameters());
+        const sphParameters params(parameters());
         autoPtr<equationOfState> eos
         (
             equationOfState::New(eosDict(type, true), params)
         );
         SPH_CHECK_CLOSE(eos->c0(), c0, 0);
-        SPH_CHECK_CLOSE(params.c0, c0, 0);
 
         const fileName f(dir/(type + ".dat"));
         if (writing)
@@ -144,7 +143,7 @@ int main(int argc, char* argv[])
         }
 
         // Liu's estimate when c0 is not given: U0^2 = 2 g L dominates g L
-        sphParameters liu(parameters());
+        const sphParameters liu(parameters());
         autoPtr<equationOfState> est
         (
             equationOfState::New(eosDict(type, false), liu)

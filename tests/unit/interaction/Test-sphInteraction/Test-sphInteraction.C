@@ -142,7 +142,7 @@ dictionary caseDict(const wordList& w)
 }
 
 
-sphParameters parameters(const word& kernel)
+sphParameters parameters()
 {
     sphParameters p;
     p.dx = dx;
@@ -152,8 +152,6 @@ sphParameters parameters(const word& kernel)
     p.c0 = c0;
     p.g = g;
     p.fluidHeight = 4*dx;
-    p.U0 = Foam::sqrt(2*mag(g)*p.fluidHeight);
-    p.kernel = kernel;
     return p;
 }
 
@@ -286,9 +284,9 @@ int main(int argc, char* argv[])
     {
         const word& key = keys[ki];
         const wordList w(parts(key));
-        sphParameters params(parameters(w[0]));
+        const sphParameters params(parameters());
         const dictionary dict(caseDict(w));
-        autoPtr<sphInteraction> I(sphInteraction::New(dict, params, true));
+        autoPtr<sphInteraction> I(sphInteraction::New(dict, params, w[0], true));
 
         const List<FixedList<scalar, 7>> c(columns(evaluate(*I, P)));
         all[ki] = c;

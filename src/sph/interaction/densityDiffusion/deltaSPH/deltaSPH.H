@@ -58,15 +58,20 @@ struct deltaSPH
     //- rho0 g/c0^2: hydrostatic density gradient
     vector rhoHGrad_;
 
+    //- delta of deltaSPHCoeffs (default 0.1): the one place the keyword
+    //  is read and checked (sphInteraction::New selects the loop without
+    //  the term when it is 0)
+    static scalar readDelta(const dictionary& dict)
+    {
+        return sphCheck::inRange<scalar>
+        (
+            dict.optionalSubDict("deltaSPHCoeffs"), "delta", 0, 1, 0.1
+        );
+    }
+
     deltaSPH(const dictionary& dict, const sphParameters& params)
     :
-        coeff_
-        (
-            sphCheck::inRange<scalar>
-            (
-                dict.optionalSubDict("deltaSPHCoeffs"), "delta", 0, 1, 0.1
-            )*params.h*params.c0
-        ),
+        coeff_(readDelta(dict)*params.h*params.c0),
         rhoHGrad_(params.rho0*params.g/sqr(params.c0))
     {}
 

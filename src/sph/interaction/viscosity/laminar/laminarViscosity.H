@@ -44,7 +44,7 @@ struct laminar
 
     scalar nu_;
 
-    laminar(const dictionary& dict, sphParameters& params)
+    laminar(const dictionary& dict, const sphParameters&)
     :
         nu_
         (
@@ -53,9 +53,7 @@ struct laminar
                 dict.optionalSubDict("laminarCoeffs"), "nu", 0, 1e3
             )
         )
-    {
-        params.nu = nu_;
-    }
+    {}
 
     scalar nu() const { return nu_; }
 

@@ -42,7 +42,7 @@ struct laminarArtificial
     laminar lam_;
     artificial art_;
 
-    laminarArtificial(const dictionary& dict, sphParameters& params)
+    laminarArtificial(const dictionary& dict, const sphParameters& params)
     :
         lam_(dict, params),
         art_(dict, params)

@@ -37,7 +37,7 @@ struct none
     static const char* typeName() { return "none"; }
     static constexpr bool enabled = false;
 
-    none(const dictionary&, sphParameters&) {}
+    none(const dictionary&, const sphParameters&) {}
 
     scalar nu() const { return 0; }
 

@@ -44,12 +44,20 @@ struct XSPH
 
     scalar epsilon_;
 
+    //- epsilon of XSPH { epsilon ...; }, 0 without the entry: the one
+    //  place the keyword is read and checked (sphInteraction::New selects
+    //  the loop without the term when it is 0)
+    static scalar readEpsilon(const dictionary& dict)
+    {
+        return
+            dict.found("XSPH")
+          ? sphCheck::inRange<scalar>(dict.subDict("XSPH"), "epsilon", 0, 0.5)
+          : 0;
+    }
+
     XSPH(const dictionary& dict, const sphParameters&)
     :
-        epsilon_
-        (
-            sphCheck::inRange<scalar>(dict.subDict("XSPH"), "epsilon", 0, 0.5)
-        )
+        epsilon_(readEpsilon(dict))
     {}
 
     scalar epsilon() const { return epsilon_; }
