@@ -39,6 +39,9 @@ Usage
 
 SourceFiles
     particleGenerator.C
+    particleGeneratorFluid.C
+    particleGeneratorWalls.C
+    particleGeneratorHydrostatic.C
     particleGeneratorEstimate.C
 
 \*---------------------------------------------------------------------------*/

@@ -8,7 +8,7 @@ Description
     makeSphInteraction(kernel, viscosity, XSPH, wallForce, densityDiffusion)
     compiles and registers one weaklyCompressible combination, in the
     manner of makeThermo.H. The combinations compiled are listed, one line
-    each, in combinations/*.C: the one list there is.
+    each, in combinations/ (one .C per kernel): the one list there is.
 
 \*---------------------------------------------------------------------------*/
 

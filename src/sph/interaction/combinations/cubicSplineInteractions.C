@@ -9,7 +9,7 @@ Description
     every viscosity, XSPH and wall force, without density diffusion (the
     paper's set and the sensitivity studies of doc/validation.md).
 
-    The list of compiled combinations is combinations/*.C, one line each: a
+    The list of compiled combinations is the .C files here, one line each: a
     new model is its folder plus the lines of the combinations wanted here.
     A combination not listed is a fatal error naming the nearest listed
     ones (sphInteraction::New). The files split the list so that a parallel

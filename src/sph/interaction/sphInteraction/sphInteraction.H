@@ -16,7 +16,7 @@ Description
 
         weaklyCompressible<kernel,viscosity,XSPH|none,wallForce,densityDiffusion>
 
-    from constant/sphProperties and looks it up; combinations/*.C is the
+    from constant/sphProperties and looks it up; combinations/ (one .C per kernel) is the
     one list of compiled combinations (one line each), and a combination
     not listed is a fatal error naming the nearest listed ones.
 
