@@ -7,6 +7,7 @@ License
 
 #include "sphCloud.H"
 #include "sphCheck.H"
+#include "sphCloudSurvey.H"
 #include "particleGenerator.H"
 #include "vtpSeriesWriter.H"
 #include "uniformDimensionedFields.H"
@@ -132,25 +133,10 @@ void Foam::sphCloud::reorder()
 
 void Foam::sphCloud::checkState() const
 {
-    const label n = particles_.size();
-    const scalar rho0 = params_.rho0;
-    label bad = -1;
-    scalar maxDev = 0;
-    label worst = -1;
-    for (label i = 0; i < n; ++i)
-    {
-        const scalar r = particles_.rho[i];
-        if (!std::isfinite(r) || !std::isfinite(magSqr(particles_.U[i])))
-        {
-            bad = i;
-            break;
-        }
-        if (particles_.kind[i] == sphParticles::FLUID)
-        {
-            const scalar dev = mag(r/rho0 - 1);
-            if (dev > maxDev) { maxDev = dev; worst = i; }
-        }
-    }
+    const sphCloudSurvey survey(particles_, params_.rho0, maxDensityVariation_);
+    const label bad = survey.firstNonFinite;
+    const label worst = survey.worst;
+    const scalar maxDev = survey.maxDensityDeviation;
 
     if (bad >= 0 || maxDev > maxDensityVariation_)
     {

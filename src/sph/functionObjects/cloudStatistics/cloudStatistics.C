@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "cloudStatistics.H"
+#include "sphCloudSurvey.H"
 #include "sphCloud.H"
 #include "sphCheck.H"
 #include "addToRunTimeSelectionTable.H"
@@ -69,29 +70,21 @@ void Foam::functionObjects::cloudStatistics::sweep
     }
     const bool skipUp = openTop_ && mag(g) > 0;
 
-    mass = 0;
-    maxDensity = 0;
-    nOverLimit = 0;
-    nNonFinite = 0;
+    // The checks the cloud's divergence stop makes too
+    const sphCloudSurvey survey(P, rho0, densityLimit_);
+    mass = survey.fluidMass;
+    maxDensity = survey.maxDensityDeviation;
+    nOverLimit = survey.nOverLimit;
+    nNonFinite = survey.nNonFinite;
+
     nOutside = 0;
     forAll(P.x, i)
     {
-        if (P.kind[i] != sphParticles::FLUID) continue;
-        const point& x = P.x[i];
-        mass += P.m[i];
-        if
-        (
-            !std::isfinite(x.x()) || !std::isfinite(x.y())
-         || !std::isfinite(x.z()) || !std::isfinite(P.rho[i])
-         || !std::isfinite(magSqr(P.U[i]))
-        )
+        if (P.kind[i] != sphParticles::FLUID || !sphCloudSurvey::finite(P, i))
         {
-            ++nNonFinite;
             continue;
         }
-        const scalar dev = mag(P.rho[i]/rho0 - 1);
-        maxDensity = max(maxDensity, dev);
-        if (dev > densityLimit_) ++nOverLimit;
+        const point& x = P.x[i];
 
         // Spray above an open top has not gone through a wall
         const bool above =
