@@ -13,25 +13,17 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "particleGenerator.H"
+#include "emptyDirection.H"
 
 Foam::particleGenerator::particleGenerator(const fvMesh& mesh, const scalar dx)
 :
     mesh_(mesh),
     dx_(dx),
     nDim_(mesh.nSolutionD()),
-    emptyDir_(-1),
-    midPlane_(0),
-    meshBounds_(mesh.points(), false)
+    meshBounds_(mesh.points(), false),
+    emptyDir_(emptyDirection(mesh.solutionD(), meshBounds_).dir()),
+    midPlane_(emptyDirection(mesh.solutionD(), meshBounds_).midPlane())
 {
-    const Vector<label>& sol = mesh.solutionD();
-    for (direction d = 0; d < 3; ++d)
-    {
-        if (sol[d] < 0)
-        {
-            emptyDir_ = d;
-            midPlane_ = 0.5*(meshBounds_.min()[d] + meshBounds_.max()[d]);
-        }
-    }
     if (nDim_ < 2)
     {
         FatalErrorInFunction

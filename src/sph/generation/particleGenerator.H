@@ -66,10 +66,12 @@ class particleGenerator
     const scalar dx_;
     const label nDim_;
 
-    //- Direction index of the empty direction (-1 in 3D)
+    boundBox meshBounds_;
+
+    //- Direction index of the empty direction (-1 in 3D) and its
+    //  mid-plane (emptyDirection)
     label emptyDir_;
     scalar midPlane_;
-    boundBox meshBounds_;
 
     //- Mesh cell holding p (2D: p on the mid-plane), -1 outside
     label findCell(const point& p) const;

@@ -19,11 +19,9 @@ Description
         pressure, shepard:
             p(x) = sum_b p_b V_b W / sum_b V_b W
 
-        pressure, linear (first-order moving least squares):
-            p(x) = pbar - g . rbar,  with the weighted means pbar, rbar of
-            p_b and r_b = x_b - x and the least-squares gradient
-            g = C^-1 sum_b w_b (r_b - rbar)(p_b - pbar),
-            C = sum_b w_b (r_b - rbar)(r_b - rbar), w_b = V_b W
+        pressure, linear (first-order moving least squares, kernelFit.H,
+        the implementation sphToMesh's MLS uses): the weighted linear fit
+        of p_b about x, w_b = V_b W, evaluated at x or at another point
 
     Wall pressure at a wall point xw of outward normal n: the fluid next to
     dynamic boundary particles is noisy and over-compressed (within about
@@ -43,7 +41,9 @@ Description
                   rho g times the vertical part of the offset at rest)
 
     The fit falls back to Shepard where too few particles span the
-    support (C singular). A point with no fluid in its support reads 0.
+    support (the moment matrix's eigenvalues more than 10^3 apart, as
+    sphToMesh's default minRcond). A point with no fluid in its support
+    reads 0.
 
 SourceFiles
     sphSampling.C
@@ -54,6 +54,7 @@ SourceFiles
 #define sphSampling_H
 
 #include "sphCloud.H"
+#include "emptyDirection.H"
 
 namespace Foam
 {
@@ -62,14 +63,12 @@ class sphSampling
 {
     const sphCloud& cloud_;
     linkedCellList search_;
-    vector emptyDir_;
-    scalar midPlane_;
 
     //- A 2D case's particles lie on the mid-plane: so must the queries
-    point onPlane(const point& x) const
-    {
-        return x + (midPlane_ - (x & emptyDir_))*emptyDir_;
-    }
+    const emptyDirection empty_;
+    const Vector<label> solutionD_;
+
+    point onPlane(const point& x) const { return empty_.onPlane(x); }
 
 public:
 

@@ -6,6 +6,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "sphMeshInterpolation.H"
+#include "kernelFit.H"
+#include "emptyDirection.H"
 #include "sphCheck.H"
 #include "boundBox.H"
 
@@ -25,8 +27,7 @@ void Foam::sphMeshInterpolation::shepard
     vector& c
 )
 {
-    c0 = S > VSMALL ? 1/S : 0;
-    c = Zero;
+    kernelFit::shepard(S, c0, c);
 }
 
 
@@ -114,15 +115,8 @@ void Foam::sphMeshInterpolation::update
 
     // Separations in the solved directions only: in 2D the particles and
     // the cell centres need not share the empty-direction coordinate
-    auto project = [&solutionD](const point& p)
-    {
-        point q(p);
-        for (direction d = 0; d < 3; ++d)
-        {
-            if (solutionD[d] < 0) q[d] = 0;
-        }
-        return q;
-    };
+    const emptyDirection e(solutionD, boundBox(targets, false));
+    auto project = [&e](const point& p) { return e.project(p); };
 
     targets_.setSize(targets.size());
     forAll(targets, i)

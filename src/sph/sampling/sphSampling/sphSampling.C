@@ -7,6 +7,7 @@ License
 
 #include "sphSampling.H"
 #include "sphCheck.H"
+#include "kernelFit.H"
 
 const Foam::Enum<Foam::sphSampling::interpolationType>
 Foam::sphSampling::interpolationNames
@@ -40,20 +41,14 @@ Foam::sphSampling::sphSampling(const sphCloud& cloud)
         cloud.kernel().radius(),
         refCast<const fvMesh>(cloud.db()).solutionD()
     ),
-    emptyDir_(Zero),
-    midPlane_(0)
+    empty_
+    (
+        refCast<const fvMesh>(cloud.db()).solutionD(),
+        refCast<const fvMesh>(cloud.db()).bounds()
+    ),
+    solutionD_(refCast<const fvMesh>(cloud.db()).solutionD())
 {
     search_.build(cloud.particles().x);
-    const fvMesh& mesh = refCast<const fvMesh>(cloud.db());
-    const Vector<label>& sol = mesh.solutionD();
-    for (direction d = 0; d < 3; ++d)
-    {
-        if (sol[d] < 0)
-        {
-            emptyDir_[d] = 1;
-            midPlane_ = 0.5*(mesh.bounds().min()[d] + mesh.bounds().max()[d]);
-        }
-    }
 }
 
 
@@ -137,10 +132,11 @@ Foam::scalar Foam::sphSampling::pressure
     const sphKernel& W = cloud_.kernel();
     const equationOfState& eos = cloud_.eos();
 
-    // Weighted sums about x: weight, weight*p, weight*r, second moments
-    scalar sw = 0, swp = 0;
-    vector swr = Zero, swrp = Zero;
-    symmTensor swrr = Zero;
+    // Moment sums about x (r = (x_b - x)/h) and the pressure sums
+    const scalar h = W.h();
+    scalar S = 0, swp = 0;
+    vector m = Zero, swrp = Zero;
+    symmTensor Q = Zero;
     search_.forEachNear
     (
         x, P.x,
@@ -149,37 +145,29 @@ Foam::scalar Foam::sphSampling::pressure
             if (P.kind[b] != sphParticles::FLUID) return;
             const scalar w = P.m[b]/P.rho[b]*W.W(Foam::sqrt(r2));
             const scalar pb = eos.p(P.rho[b]);
-            const vector r = -rxb;
-            sw += w;
+            const vector r = -rxb/h;
+            S += w;
             swp += w*pb;
-            swr += w*r;
+            m += w*r;
             swrp += (w*pb)*r;
-            swrr += w*sqr(r);
+            Q += w*sqr(r);
         }
     );
-    if (!(sw > 0))
-    {
-        return 0;
-    }
 
-    const scalar pbar = swp/sw;
+    scalar c0;
+    vector c;
     if (type != LINEAR)
     {
-        return pbar;
+        kernelFit::shepard(S, c0, c);
     }
-
-    // Central moments, scaled by h^2 to be O(1); the empty direction of a
-    // 2D case gets a unit entry so that C is invertible there
-    const scalar h2 = sqr(cloud_.kernel().h());
-    const vector rbar = swr/sw;
-    const symmTensor C = (swrr/sw - sqr(rbar))/h2 + sqr(emptyDir_);
-    const vector b = (swrp/sw - pbar*rbar)/h2;
-    if (det(C) < 1e-4)
+    else
     {
-        return pbar;
+        kernelFit::linear
+        (
+            S, m, Q, (at - x)/h, solutionD_, 1e-3, c0, c
+        );
     }
-    const vector g = inv(C) & b;
-    return pbar + (g & (at - x - rbar));
+    return c0*swp + (c & swrp);
 }
 
 

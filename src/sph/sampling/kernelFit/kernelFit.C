@@ -5,50 +5,39 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 \*---------------------------------------------------------------------------*/
 
-#include "MLS.H"
-#include "sphCheck.H"
-#include "addToRunTimeSelectionTable.H"
+#include "kernelFit.H"
 #include "tensor.H"
 
 #include <Eigen/Dense>
 
-namespace Foam
+void Foam::kernelFit::shepard(const scalar S, scalar& c0, vector& c)
 {
-namespace sphMeshInterpolations
-{
-    defineTypeNameAndDebug(MLS, 0);
-    addToRunTimeSelectionTable(sphMeshInterpolation, MLS, dictionary);
-}
+    c0 = S > VSMALL ? 1/S : 0;
+    c = Zero;
 }
 
 
-Foam::sphMeshInterpolations::MLS::MLS
-(
-    const word& type,
-    const dictionary& dict
-)
-:
-    sphMeshInterpolation(type, dict),
-    minRcond_(sphCheck::inRange<scalar>(coeffs_, "minRcond", 1e-12, 1, 1e-3))
-{}
-
-
-void Foam::sphMeshInterpolations::MLS::coefficients
+bool Foam::kernelFit::linear
 (
     const scalar S,
     const vector& m,
     const symmTensor& Q,
+    const vector& y,
+    const Vector<label>& solutionD,
+    const scalar minRcond,
     scalar& c0,
-    vector& c,
-    bool& fallback
-) const
+    vector& c
+)
 {
+    shepard(S, c0, c);
+    if (S <= VSMALL) return false;
+
     // Solved directions only: the empty one has zero moments
     label dirs[3];
     label nD = 0;
     for (direction d = 0; d < 3; ++d)
     {
-        if (solutionD_[d] > 0) dirs[nD++] = d;
+        if (solutionD[d] > 0) dirs[nD++] = d;
     }
 
     typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 4> Mat;
@@ -66,26 +55,22 @@ void Foam::sphMeshInterpolations::MLS::coefficients
         }
     }
 
-    // No fluid in the support: nothing to fit, not a fallback
-    fallback = false;
-    shepard(S, c0, c);
-    if (S <= VSMALL) return;
-
     const Eigen::SelfAdjointEigenSolver<Mat> eig(M, Eigen::EigenvaluesOnly);
     const Vec& lambda = eig.eigenvalues();
-    if (lambda(0) > minRcond_*lambda(n - 1))
+    if (!(lambda(0) > minRcond*lambda(n - 1)))
     {
-        Vec e0 = Vec::Zero(n);
-        e0(0) = 1;
-        const Vec col = M.ldlt().solve(e0);
-        c0 = col(0);
-        for (label a = 0; a < nD; ++a)
-        {
-            c[dirs[a]] = col(a + 1);
-        }
+        return false;
     }
-    else
+
+    // M is symmetric: [1 y] M^-1 = (M^-1 [1 y]^T)^T
+    Vec e(n);
+    e(0) = 1;
+    for (label a = 0; a < nD; ++a) e(a + 1) = y[dirs[a]];
+    const Vec col = M.ldlt().solve(e);
+    c0 = col(0);
+    for (label a = 0; a < nD; ++a)
     {
-        fallback = true;
+        c[dirs[a]] = col(a + 1);
     }
+    return true;
 }
