@@ -23,8 +23,8 @@ Description
     {                                                                         \
         typedef weaklyCompressible                                            \
         <                                                                     \
-            sphKernels::K, sphViscosity::V, sphXsph::X, sphWallForce::WF,     \
-            sphDensityDiffusion::DD                                           \
+            sphKernels::K, sphViscosityModels::V, sphXsphModels::X, sphWallForceModels::WF,     \
+            sphDensityDiffusionModels::DD                                           \
         > weaklyCompressible##K##V##X##WF##DD;                                \
                                                                               \
         defineTemplateTypeNameAndDebugWithName                                \
@@ -32,10 +32,10 @@ Description
             weaklyCompressible##K##V##X##WF##DD,                                  \
             (                                                                 \
                 word("weaklyCompressible<") + sphKernels::K::typeName() + ',' \
-              + sphViscosity::V::typeName() + ','                             \
-              + sphXsph::X::typeName() + ','                                  \
-              + sphWallForce::WF::typeName() + ','                            \
-              + sphDensityDiffusion::DD::typeName() + '>'                     \
+              + sphViscosityModels::V::typeName() + ','                             \
+              + sphXsphModels::X::typeName() + ','                                  \
+              + sphWallForceModels::WF::typeName() + ','                            \
+              + sphDensityDiffusionModels::DD::typeName() + '>'                     \
             ).c_str(),                                                        \
             0                                                                 \
         );                                                                    \

@@ -11,7 +11,7 @@ License
 
 namespace Foam
 {
-namespace equationsOfState
+namespace sphEquationsOfState
 {
     defineTypeNameAndDebug(Tait, 0);
     addToRunTimeSelectionTable(equationOfState, Tait, dictionary);
@@ -19,7 +19,7 @@ namespace equationsOfState
 }
 
 
-Foam::equationsOfState::Tait::Tait(const dictionary& dict, const sphParameters& params)
+Foam::sphEquationsOfState::Tait::Tait(const dictionary& dict, const sphParameters& params)
 :
     equationOfState(typeName, dict, params),
     gamma_(sphCheck::inRange<scalar>(coeffs_, "gamma", 1, 10, 7)),
@@ -27,25 +27,25 @@ Foam::equationsOfState::Tait::Tait(const dictionary& dict, const sphParameters& 
 {}
 
 
-Foam::scalar Foam::equationsOfState::Tait::p(const scalar rho) const
+Foam::scalar Foam::sphEquationsOfState::Tait::p(const scalar rho) const
 {
     return B_*(Foam::pow(rho/rho0_, gamma_) - 1);
 }
 
 
-Foam::scalar Foam::equationsOfState::Tait::rho(const scalar p) const
+Foam::scalar Foam::sphEquationsOfState::Tait::rho(const scalar p) const
 {
     return rho0_*Foam::pow(1 + p/B_, 1/gamma_);
 }
 
 
-Foam::scalar Foam::equationsOfState::Tait::c(const scalar rho) const
+Foam::scalar Foam::sphEquationsOfState::Tait::c(const scalar rho) const
 {
     return c0_*Foam::pow(rho/rho0_, 0.5*(gamma_ - 1));
 }
 
 
-void Foam::equationsOfState::Tait::pressure
+void Foam::sphEquationsOfState::Tait::pressure
 (
     const UList<scalar>& rho,
     UList<scalar>& p

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Class
-    Foam::equationsOfState::Tait
+    Foam::sphEquationsOfState::Tait
 
 Description
     Tait (Batchelor 1967) equation of state, the paper's eq. 3:
@@ -32,7 +32,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace equationsOfState
+namespace sphEquationsOfState
 {
 
 class Tait
@@ -54,7 +54,7 @@ public:
     virtual void pressure(const UList<scalar>& rho, UList<scalar>& p) const;
 };
 
-} // End namespace equationsOfState
+} // End namespace sphEquationsOfState
 } // End namespace Foam
 
 #endif

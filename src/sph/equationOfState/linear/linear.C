@@ -10,7 +10,7 @@ License
 
 namespace Foam
 {
-namespace equationsOfState
+namespace sphEquationsOfState
 {
     defineTypeNameAndDebug(linear, 0);
     addToRunTimeSelectionTable(equationOfState, linear, dictionary);
@@ -18,14 +18,14 @@ namespace equationsOfState
 }
 
 
-Foam::equationsOfState::linear::linear(const dictionary& dict, const sphParameters& params)
+Foam::sphEquationsOfState::linear::linear(const dictionary& dict, const sphParameters& params)
 :
     equationOfState(typeName, dict, params),
     c02_(sqr(c0_))
 {}
 
 
-void Foam::equationsOfState::linear::pressure
+void Foam::sphEquationsOfState::linear::pressure
 (
     const UList<scalar>& rho,
     UList<scalar>& p

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Class
-    Foam::equationsOfState::linear
+    Foam::sphEquationsOfState::linear
 
 Description
     Linear (isothermal) equation of state, p = c0^2 (rho - rho0) (Morris,
@@ -29,7 +29,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace equationsOfState
+namespace sphEquationsOfState
 {
 
 class linear
@@ -50,7 +50,7 @@ public:
     virtual void pressure(const UList<scalar>& rho, UList<scalar>& p) const;
 };
 
-} // End namespace equationsOfState
+} // End namespace sphEquationsOfState
 } // End namespace Foam
 
 #endif

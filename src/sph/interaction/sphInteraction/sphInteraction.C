@@ -82,7 +82,7 @@ Foam::autoPtr<Foam::sphInteraction> Foam::sphInteraction::New
     const word viscosity(dict.getOrDefault<word>("viscosity", "laminar"));
 
     // epsilon 0 or delta 0: the loop without the term
-    const bool xsph = sphXsph::XSPH::readEpsilon(dict) > 0;
+    const bool xsph = sphXsphModels::XSPH::readEpsilon(dict) > 0;
 
     word wallForce(dict.getOrDefault<word>("wallForce", "LennardJones"));
     if (!haveWalls && wallForce != "none")
@@ -96,7 +96,7 @@ Foam::autoPtr<Foam::sphInteraction> Foam::sphInteraction::New
     if
     (
         diffusion == "deltaSPH"
-     && sphDensityDiffusion::deltaSPH::readDelta(dict) == 0
+     && sphDensityDiffusionModels::deltaSPH::readDelta(dict) == 0
     )
     {
         diffusion = "none";

@@ -11,7 +11,7 @@ License
 
 namespace Foam
 {
-namespace motionProfiles
+namespace sphMotionProfiles
 {
     defineTypeNameAndDebug(constant, 0);
     addToRunTimeSelectionTable(motionProfile, constant, dictionary);
@@ -21,7 +21,7 @@ namespace motionProfiles
 }
 
 
-Foam::motionProfiles::constant::constant
+Foam::sphMotionProfiles::constant::constant
 (
     const word& entryName,
     const dictionary& dict

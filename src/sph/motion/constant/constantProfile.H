@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Class
-    Foam::motionProfiles::constant
+    Foam::sphMotionProfiles::constant
 
 Description
     A constant s (Function1 types constant, zero, one): derivative 0.
@@ -22,7 +22,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace motionProfiles
+namespace sphMotionProfiles
 {
 
 class constant
@@ -42,7 +42,7 @@ public:
     virtual scalar derivative(const scalar) const { return 0; }
 };
 
-} // End namespace motionProfiles
+} // End namespace sphMotionProfiles
 } // End namespace Foam
 
 #endif

@@ -10,7 +10,7 @@ License
 
 namespace Foam
 {
-namespace motionProfiles
+namespace sphMotionProfiles
 {
     defineTypeNameAndDebug(polynomial, 0);
     addToRunTimeSelectionTable(motionProfile, polynomial, dictionary);
@@ -18,7 +18,7 @@ namespace motionProfiles
 }
 
 
-Foam::motionProfiles::polynomial::polynomial
+Foam::sphMotionProfiles::polynomial::polynomial
 (
     const word& entryName,
     const dictionary& dict
@@ -41,7 +41,7 @@ Foam::motionProfiles::polynomial::polynomial
 }
 
 
-Foam::scalar Foam::motionProfiles::polynomial::value(const scalar t) const
+Foam::scalar Foam::sphMotionProfiles::polynomial::value(const scalar t) const
 {
     scalar s = 0;
     for (const auto& c : coeffs_)
@@ -52,7 +52,7 @@ Foam::scalar Foam::motionProfiles::polynomial::value(const scalar t) const
 }
 
 
-Foam::scalar Foam::motionProfiles::polynomial::derivative(const scalar t) const
+Foam::scalar Foam::sphMotionProfiles::polynomial::derivative(const scalar t) const
 {
     scalar ds = 0;
     for (const auto& c : coeffs_)

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Class
-    Foam::motionProfiles::polynomial
+    Foam::sphMotionProfiles::polynomial
 
 Description
     OpenFOAM's polynomial Function1, s = sum_i c_i t^e_i (real exponents),
@@ -30,7 +30,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace motionProfiles
+namespace sphMotionProfiles
 {
 
 class polynomial
@@ -50,7 +50,7 @@ public:
     virtual scalar derivative(const scalar t) const;
 };
 
-} // End namespace motionProfiles
+} // End namespace sphMotionProfiles
 } // End namespace Foam
 
 #endif

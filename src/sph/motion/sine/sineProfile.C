@@ -11,7 +11,7 @@ License
 
 namespace Foam
 {
-namespace motionProfiles
+namespace sphMotionProfiles
 {
     defineTypeNameAndDebug(sine, 0);
     addToRunTimeSelectionTable(motionProfile, sine, dictionary);
@@ -40,7 +40,7 @@ namespace
 }
 
 
-Foam::motionProfiles::sine::sine
+Foam::sphMotionProfiles::sine::sine
 (
     const word& entryName,
     const dictionary& dict
@@ -57,7 +57,7 @@ Foam::motionProfiles::sine::sine
 }
 
 
-Foam::scalar Foam::motionProfiles::sine::value(const scalar t) const
+Foam::scalar Foam::sphMotionProfiles::sine::value(const scalar t) const
 {
     const scalar phi =
         Foam::constant::mathematical::twoPi*frequency_->value(t)*(t - t0_);
@@ -67,7 +67,7 @@ Foam::scalar Foam::motionProfiles::sine::value(const scalar t) const
 }
 
 
-Foam::scalar Foam::motionProfiles::sine::derivative(const scalar t) const
+Foam::scalar Foam::sphMotionProfiles::sine::derivative(const scalar t) const
 {
     const scalar twoPi = Foam::constant::mathematical::twoPi;
     const scalar phi = twoPi*frequency_->value(t)*(t - t0_);

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Class
-    Foam::motionProfiles::sine
+    Foam::sphMotionProfiles::sine
 
 Description
     OpenFOAM v1912's sine Function1 with its exact derivative:
@@ -33,7 +33,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace motionProfiles
+namespace sphMotionProfiles
 {
 
 class sine
@@ -57,7 +57,7 @@ public:
     virtual scalar derivative(const scalar t) const;
 };
 
-} // End namespace motionProfiles
+} // End namespace sphMotionProfiles
 } // End namespace Foam
 
 #endif

@@ -12,7 +12,7 @@ License
 
 namespace Foam
 {
-namespace motionProfiles
+namespace sphMotionProfiles
 {
     defineTypeNameAndDebug(table, 0);
     addToRunTimeSelectionTable(motionProfile, table, dictionary);
@@ -22,7 +22,7 @@ namespace motionProfiles
 }
 
 
-Foam::motionProfiles::table::table
+Foam::sphMotionProfiles::table::table
 (
     const word& entryName,
     const dictionary& dict
@@ -63,13 +63,13 @@ Foam::motionProfiles::table::table
 }
 
 
-Foam::scalar Foam::motionProfiles::table::value(const scalar t) const
+Foam::scalar Foam::sphMotionProfiles::table::value(const scalar t) const
 {
     return function_->value(t);
 }
 
 
-Foam::scalar Foam::motionProfiles::table::derivative(const scalar t) const
+Foam::scalar Foam::sphMotionProfiles::table::derivative(const scalar t) const
 {
     const label n = t_.size();
     if (n < 2)

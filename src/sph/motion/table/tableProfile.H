@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Class
-    Foam::motionProfiles::table
+    Foam::sphMotionProfiles::table
 
 Description
     OpenFOAM's table, tableFile and csvFile Function1s (linear
@@ -42,7 +42,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace motionProfiles
+namespace sphMotionProfiles
 {
 
 class table
@@ -65,7 +65,7 @@ public:
     virtual scalar derivative(const scalar t) const;
 };
 
-} // End namespace motionProfiles
+} // End namespace sphMotionProfiles
 } // End namespace Foam
 
 #endif

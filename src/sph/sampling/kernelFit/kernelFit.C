@@ -10,14 +10,14 @@ License
 
 #include <Eigen/Dense>
 
-void Foam::kernelFit::shepard(const scalar S, scalar& c0, vector& c)
+void Foam::sphKernelFit::shepard(const scalar S, scalar& c0, vector& c)
 {
     c0 = S > VSMALL ? 1/S : 0;
     c = Zero;
 }
 
 
-bool Foam::kernelFit::linear
+bool Foam::sphKernelFit::linear
 (
     const scalar S,
     const vector& m,

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Namespace
-    Foam::kernelFit
+    Foam::sphKernelFit
 
 Description
     The corrected kernel sums that every interpolation of particle fields
@@ -39,7 +39,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace kernelFit
+namespace sphKernelFit
 {
 
 //- Shepard's coefficients; zero when the support holds no particle
@@ -60,7 +60,7 @@ bool linear
     vector& c
 );
 
-} // End namespace kernelFit
+} // End namespace sphKernelFit
 } // End namespace Foam
 
 #endif

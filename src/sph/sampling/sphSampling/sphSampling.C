@@ -158,11 +158,11 @@ Foam::scalar Foam::sphSampling::pressure
     vector c;
     if (type != LINEAR)
     {
-        kernelFit::shepard(S, c0, c);
+        sphKernelFit::shepard(S, c0, c);
     }
     else
     {
-        kernelFit::linear
+        sphKernelFit::linear
         (
             S, m, Q, (at - x)/h, solutionD_, 1e-3, c0, c
         );

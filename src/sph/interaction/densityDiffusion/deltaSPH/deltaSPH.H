@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Class
-    Foam::sphDensityDiffusion::deltaSPH
+    Foam::sphDensityDiffusionModels::deltaSPH
 
 Description
     Density diffusion in the continuity equation (delta-SPH), compile-time
@@ -44,7 +44,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace sphDensityDiffusion
+namespace sphDensityDiffusionModels
 {
 
 struct deltaSPH
@@ -83,7 +83,7 @@ struct deltaSPH
     ) const;
 };
 
-} // End namespace sphDensityDiffusion
+} // End namespace sphDensityDiffusionModels
 } // End namespace Foam
 
 #include "deltaSPHI.H"

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 \*---------------------------------------------------------------------------*/
 
-inline Foam::scalar Foam::sphDensityDiffusion::deltaSPH::term
+inline Foam::scalar Foam::sphDensityDiffusionModels::deltaSPH::term
 (
     const scalar mb, const scalar rhoA, const scalar rhoB,
     const vector& rab, const scalar F

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Class
-    Foam::sphDensityDiffusion::none
+    Foam::sphDensityDiffusionModels::none
 
 Description
     No density diffusion: continuity alone (the paper's set).
@@ -29,7 +29,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace sphDensityDiffusion
+namespace sphDensityDiffusionModels
 {
 
 struct none
@@ -45,7 +45,7 @@ struct none
     ) const;
 };
 
-} // End namespace sphDensityDiffusion
+} // End namespace sphDensityDiffusionModels
 } // End namespace Foam
 
 #include "noDensityDiffusionI.H"

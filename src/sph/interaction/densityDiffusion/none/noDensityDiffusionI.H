@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 \*---------------------------------------------------------------------------*/
 
-inline Foam::scalar Foam::sphDensityDiffusion::none::term
+inline Foam::scalar Foam::sphDensityDiffusionModels::none::term
 (
     const scalar, const scalar, const scalar, const vector&, const scalar
 ) const

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Class
-    Foam::sphViscosity::artificial
+    Foam::sphViscosityModels::artificial
 
 Description
     Artificial viscosity of Monaghan (1992) on the acceleration of particle
@@ -36,7 +36,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace sphViscosity
+namespace sphViscosityModels
 {
 
 struct artificial
@@ -70,7 +70,7 @@ struct artificial
     ) const;
 };
 
-} // End namespace sphViscosity
+} // End namespace sphViscosityModels
 } // End namespace Foam
 
 #include "artificialViscosityI.H"

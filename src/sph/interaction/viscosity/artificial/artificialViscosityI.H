@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 \*---------------------------------------------------------------------------*/
 
-inline Foam::vector Foam::sphViscosity::artificial::accel
+inline Foam::vector Foam::sphViscosityModels::artificial::accel
 (
     const scalar mb, const scalar rhoA, const scalar rhoB,
     const vector& rab, const vector& uab, const scalar r2, const scalar F

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Class
-    Foam::sphViscosity::laminar
+    Foam::sphViscosityModels::laminar
 
 Description
     Laminar viscous term of Morris, Fox & Zhu (1997), the paper's eq. 8
@@ -34,7 +34,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace sphViscosity
+namespace sphViscosityModels
 {
 
 struct laminar
@@ -64,7 +64,7 @@ struct laminar
     ) const;
 };
 
-} // End namespace sphViscosity
+} // End namespace sphViscosityModels
 } // End namespace Foam
 
 #include "laminarViscosityI.H"

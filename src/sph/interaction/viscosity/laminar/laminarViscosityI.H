@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 \*---------------------------------------------------------------------------*/
 
-inline Foam::vector Foam::sphViscosity::laminar::accel
+inline Foam::vector Foam::sphViscosityModels::laminar::accel
 (
     const scalar mb, const scalar rhoA, const scalar rhoB,
     const vector&, const vector& uab, const scalar, const scalar F

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Class
-    Foam::sphViscosity::laminarArtificial
+    Foam::sphViscosityModels::laminarArtificial
 
 Description
     The sum of the laminar term (laminarViscosity.H) and Monaghan's
@@ -31,7 +31,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace sphViscosity
+namespace sphViscosityModels
 {
 
 struct laminarArtificial
@@ -57,7 +57,7 @@ struct laminarArtificial
     ) const;
 };
 
-} // End namespace sphViscosity
+} // End namespace sphViscosityModels
 } // End namespace Foam
 
 #include "laminarArtificialViscosityI.H"

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Class
-    Foam::sphViscosity::none
+    Foam::sphViscosityModels::none
 
 Description
     No viscous term: enabled = false, so the pair loop has none at all.
@@ -29,7 +29,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace sphViscosity
+namespace sphViscosityModels
 {
 
 struct none
@@ -48,7 +48,7 @@ struct none
     ) const;
 };
 
-} // End namespace sphViscosity
+} // End namespace sphViscosityModels
 } // End namespace Foam
 
 #include "noViscosityI.H"

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 \*---------------------------------------------------------------------------*/
 
-inline Foam::vector Foam::sphViscosity::none::accel
+inline Foam::vector Foam::sphViscosityModels::none::accel
 (
     const scalar, const scalar, const scalar,
     const vector&, const vector&, const scalar, const scalar

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Class
-    Foam::sphWallForce::LennardJones
+    Foam::sphWallForceModels::LennardJones
 
 Description
     LennardJones (Monaghan 1994; the paper's eq. 12), per unit mass:
@@ -39,7 +39,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace sphWallForce
+namespace sphWallForceModels
 {
 
 struct LennardJones
@@ -79,7 +79,7 @@ struct LennardJones
     inline vector accel(const vector& rab, const scalar r2) const;
 };
 
-} // End namespace sphWallForce
+} // End namespace sphWallForceModels
 } // End namespace Foam
 
 #include "LennardJonesI.H"

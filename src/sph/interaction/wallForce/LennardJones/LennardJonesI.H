@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 \*---------------------------------------------------------------------------*/
 
-inline Foam::scalar Foam::sphWallForce::LennardJones::ipow(scalar x, label n)
+inline Foam::scalar Foam::sphWallForceModels::LennardJones::ipow(scalar x, label n)
 {
     scalar v = 1;
     while (n--) v *= x;
@@ -13,7 +13,7 @@ inline Foam::scalar Foam::sphWallForce::LennardJones::ipow(scalar x, label n)
 }
 
 
-inline Foam::vector Foam::sphWallForce::LennardJones::accel
+inline Foam::vector Foam::sphWallForceModels::LennardJones::accel
 (
     const vector& rab,
     const scalar r2

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Class
-    Foam::sphWallForce::none
+    Foam::sphWallForceModels::none
 
 Description
     No repulsive wall force: the dynamic boundary particles push back
@@ -31,7 +31,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace sphWallForce
+namespace sphWallForceModels
 {
 
 struct none
@@ -44,7 +44,7 @@ struct none
     inline vector accel(const vector&, const scalar) const;
 };
 
-} // End namespace sphWallForce
+} // End namespace sphWallForceModels
 } // End namespace Foam
 
 #include "noWallForceI.H"

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 \*---------------------------------------------------------------------------*/
 
-inline Foam::vector Foam::sphWallForce::none::accel
+inline Foam::vector Foam::sphWallForceModels::none::accel
 (
     const vector&,
     const scalar

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Class
-    Foam::sphXsph::XSPH
+    Foam::sphXsphModels::XSPH
 
 Description
     XSPH velocity smoothing (Monaghan 1989): particles move with
@@ -34,7 +34,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace sphXsph
+namespace sphXsphModels
 {
 
 struct XSPH
@@ -70,7 +70,7 @@ struct XSPH
     ) const;
 };
 
-} // End namespace sphXsph
+} // End namespace sphXsphModels
 } // End namespace Foam
 
 #include "XSPHI.H"

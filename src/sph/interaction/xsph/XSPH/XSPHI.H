@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 \*---------------------------------------------------------------------------*/
 
-inline Foam::vector Foam::sphXsph::XSPH::term
+inline Foam::vector Foam::sphXsphModels::XSPH::term
 (
     const scalar mb, const scalar rhoA, const scalar rhoB,
     const vector& uab, const scalar W

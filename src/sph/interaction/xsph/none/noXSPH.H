@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Class
-    Foam::sphXsph::none
+    Foam::sphXsphModels::none
 
 Description
     No XSPH correction: enabled = false (XSPH { epsilon 0; } or no XSPH
@@ -30,7 +30,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace sphXsph
+namespace sphXsphModels
 {
 
 struct none
@@ -48,7 +48,7 @@ struct none
     ) const;
 };
 
-} // End namespace sphXsph
+} // End namespace sphXsphModels
 } // End namespace Foam
 
 #include "noXSPHI.H"

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 \*---------------------------------------------------------------------------*/
 
-inline Foam::vector Foam::sphXsph::none::term
+inline Foam::vector Foam::sphXsphModels::none::term
 (
     const scalar, const scalar, const scalar, const vector&, const scalar
 ) const

@@ -43,6 +43,6 @@ void Foam::sphMeshInterpolations::MLS::coefficients
 {
     // No fluid in the support: nothing to fit, not a fallback
     fallback =
-        !kernelFit::linear(S, m, Q, Zero, solutionD_, minRcond_, c0, c)
+        !sphKernelFit::linear(S, m, Q, Zero, solutionD_, minRcond_, c0, c)
      && S > VSMALL;
 }

@@ -27,7 +27,7 @@ void Foam::sphMeshInterpolation::shepard
     vector& c
 )
 {
-    kernelFit::shepard(S, c0, c);
+    sphKernelFit::shepard(S, c0, c);
 }
 
 
