@@ -104,7 +104,13 @@ Foam::sphCloudFiles::stateType Foam::sphCloudFiles::state
 
 Foam::instantList Foam::sphCloudFiles::times() const
 {
-    return Time::findTimes(caseDir_);
+    // findTimes lists constant/ too, first, as time 0
+    DynamicList<instant> ts;
+    for (const instant& t : Time::findTimes(caseDir_))
+    {
+        if (t.name() != "constant") ts.append(t);
+    }
+    return instantList(std::move(ts));
 }
 
 

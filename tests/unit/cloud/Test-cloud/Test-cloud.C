@@ -11,6 +11,8 @@ Description
     - wall particles of every patch lie at distances (k + 1/2) dx behind
       the patch plane, k < layers, also on the inclined wall; counts per
       patch as designed (straight rows along the slope);
+    - the memory guard's particle-count estimate against the generated
+      counts;
     - write, then read back into a new cloud: every field bit-identical
       (binary format), i.e. the restart reads the cloud exactly.
 
@@ -18,6 +20,7 @@ Description
 
 #include "fvCFD.H"
 #include "sphCloud.H"
+#include "particleGenerator.H"
 #include "sphTest.H"
 #include <cstring>
 
@@ -43,6 +46,26 @@ int main(int argc, char *argv[])
 
         // Fluid: 20 x 30 lattice points, at dx/2 offsets from the box corner
         SPH_CHECK(first.count(sphParticles::FLUID) == 600);
+
+        // The memory guard's estimate: exact for a box inside the mesh, an
+        // upper bound within 30 % for the wall layers
+        {
+            const particleGenerator gen(mesh, dx);
+            const dictionary& walls = cloud.dict().subDict("walls");
+            const Pair<scalar> est
+            (
+                gen.estimate
+                (
+                    cloud.dict().subDict("fluid"), &walls,
+                    walls.get<label>("layers")
+                )
+            );
+            const label nWall = first.size() - 600;
+            Info<< "estimate: " << est.first() << " fluid, " << est.second()
+                << " wall (generated 600, " << nWall << ")" << endl;
+            SPH_CHECK_CLOSE(est.first(), 600, 1e-9);
+            SPH_CHECK(est.second() >= nWall && est.second() <= 1.3*nWall);
+        }
         forAll(first.x, i)
         {
             if (first.kind[i] != sphParticles::FLUID) continue;
