@@ -39,6 +39,26 @@ Usage
         maxDensityVariation 0.2;            // divergence stop, |rho/rho0-1|
     \endverbatim
 
+    Where the entries comprise:
+    \table
+        Property               | Description                                      | Required | Default value
+        cloudName              | Name of the cloud                                | no       | sphCloud
+        particleSpacing        | Initial spacing dx (m), below half the mesh size | yes      |
+        smoothingRatio         | h/dx, 1 to 3                                     | no       | 1.3
+        kernel                 | cubicSpline, wendlandC2 or quinticSpline         | no       | cubicSpline
+        walls/patches          | Planar patches with wall particles behind them   | no       | none
+        walls/layers           | Wall layers, 1 to 10                             | no       | 4
+        walls/motion           | Prescribed motion per patch (wallMotion)         | no       | none
+        fluid/source           | setFieldsDict, regions or alpha                  | no       | setFieldsDict
+        reorderInterval        | Steps between sorts by cell, 1 to 100000         | no       | 20
+        maxDensityVariation    | Divergence stop on abs(rho/rho0 - 1), 1e-3 to 10 | no       | 0.2
+        maxParticles           | Refuse a case estimated larger                   | no       | none
+        timeStep/acousticCoeff | Ca of the acoustic limit, 1e-3 to 1              | no       | 0.25
+        timeStep/forceCoeff    | Cf of the force limit, 1e-3 to 1                 | no       | 0.25
+        timeStep/viscousCoeff  | Cv of the viscous limit, 1e-3 to 1               | no       | 0.125
+        reportInterval         | Steps between log lines (sphFoam)                | no       | 100
+    \endtable
+
 SourceFiles
     sphCloud.C
     sphCloudIO.C

@@ -37,6 +37,17 @@ Usage
         }
     \endverbatim
 
+    Where the entries comprise (in constant/sphProperties):
+    \table
+        Property                      | Description                        | Required | Default value
+        equationOfState               | Tait or linear                     | no       | Tait
+        <type>Coeffs/rho0             | Reference density (kg/m^3), > 0    | no       | 1000
+        <type>Coeffs/c0               | Reference sound speed (m/s), > 0   | no       | Liu's estimate
+        <type>Coeffs/densityVariation | delta of the estimate, 1e-4 to 0.1 | no       | 0.01
+        <type>Coeffs/U0               | Speed of the estimate (m/s), > 0   | no       | sqrt(2 g H)
+        TaitCoeffs/gamma              | Tait exponent                      | no       | 7
+    \endtable
+
 SourceFiles
     equationOfState.C
 

@@ -45,6 +45,17 @@ Usage
         }
     \endverbatim
 
+    Where the entries comprise:
+    \table
+        Property     | Description                                         | Required | Default value
+        type         | Type name: cloudStatistics                          | yes      |
+        libs         | Library: (sph)                                      | yes      |
+        cloud        | Name of the sphCloud                                | no       | sphCloud
+        openTop      | Fluid above the mesh top is spray, not a leak       | no       | true
+        densityLimit | Count fluid with abs(rho/rho0 - 1) above it, 0 to 1 | no       | 0.03
+        writeControl | When a row is written                               | no       | timeStep
+    \endtable
+
 SourceFiles
     cloudStatistics.C
 

@@ -52,6 +52,19 @@ Usage
         }
     \endverbatim
 
+    Where the entries comprise:
+    \table
+        Property | Description                                    | Required | Default value
+        type     | Type name: damBreakGauges                      | yes      |
+        libs     | Library: (sph)                                 | yes      |
+        cloud    | Name of the sphCloud                           | no       | sphCloud
+        a        | Width of the water column (m)                  | yes      |
+        wall     | x of the wall behind the column                | no       | 0
+        floor    | y of the floor                                 | no       | 0
+        band     | Height of the band that finds the front, in dx | no       | 2
+        field    | Volume fraction to read instead of the cloud   | no       | none
+    \endtable
+
 SourceFiles
     damBreakGauges.C
 

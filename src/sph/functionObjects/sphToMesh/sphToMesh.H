@@ -53,6 +53,19 @@ Usage
         }
     \endverbatim
 
+    Where the entries comprise:
+    \table
+        Property           | Description                                         | Required | Default value
+        type               | Type name: sphToMesh                                | yes      |
+        libs               | Library: (sph)                                      | yes      |
+        cloud              | Name of the sphCloud                                | no       | sphCloud
+        method             | Interpolation: Shepard or MLS                       | no       | Shepard
+        MLSCoeffs/minRcond | Conditioning below which MLS falls back, 1e-12 to 1 | no       | 1e-3
+        wallCorrection     | Correct alpha for the support behind walls          | no       | yes
+        reference          | Case whose referenceField gives the L1 difference   | no       | none
+        referenceField     | Field of the reference case                         | no       | alpha.water
+    \endtable
+
 SourceFiles
     sphToMesh.C
 

@@ -43,6 +43,18 @@ Usage
         }
     \endverbatim
 
+    Where the entries comprise:
+    \table
+        Property      | Description                                 | Required | Default value
+        type          | Type name: wallForces                       | yes      |
+        libs          | Library: (sph)                              | yes      |
+        cloud         | Name of the sphCloud                        | no       | sphCloud
+        patches       | Wall patches to integrate the pressure over | yes      |
+        spacing       | Spacing of the integration points, in dx    | no       | 1
+        interpolation | momentum, linear or shepard                 | no       | momentum
+        offset        | Support centre inside the wall, in h        | no       | kernel radius
+    \endtable
+
 SourceFiles
     wallForces.C
 

@@ -38,6 +38,18 @@ Usage
         }
     \endverbatim
 
+    Where the entries comprise:
+    \table
+        Property      | Description                           | Required | Default value
+        type          | Type name: wallPressureProbes         | yes      |
+        libs          | Library: (sph)                        | yes      |
+        cloud         | Name of the sphCloud                  | no       | sphCloud
+        probes        | Points on the walls                   | yes      |
+        interpolation | momentum, linear or shepard           | no       | momentum
+        offset        | Support centre inside the wall, in h  | no       | kernel radius
+        patches       | Patches whose normals the probes take | no       | all walls
+    \endtable
+
 SourceFiles
     wallPressureProbes.C
 

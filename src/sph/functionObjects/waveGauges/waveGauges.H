@@ -39,6 +39,18 @@ Usage
         }
     \endverbatim
 
+    Where the entries comprise:
+    \table
+        Property   | Description                        | Required | Default value
+        type       | Type name: waveGauges              | yes      |
+        libs       | Library: (sph)                     | yes      |
+        cloud      | Name of the sphCloud               | no       | sphCloud
+        points     | Bottom of each gauge line          | yes      |
+        height     | Length of the lines along -g       | yes      |
+        datum      | Elevation reference (still water)  | no       | 0
+        resolution | Sample spacing along a line, in dx | no       | 0.25
+    \endtable
+
 SourceFiles
     waveGauges.C
 

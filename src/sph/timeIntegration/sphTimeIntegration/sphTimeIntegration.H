@@ -33,6 +33,15 @@ Usage
         }
     \endverbatim
 
+    Where the entries comprise (in constant/sphProperties):
+    \table
+        Property               | Description                      | Required | Default value
+        timeIntegration        | symplectic or predictorCorrector | no       | symplectic
+        timeStep/acousticCoeff | Ca, 1e-3 to 1                    | no       | 0.25
+        timeStep/forceCoeff    | Cf, 1e-3 to 1                    | no       | 0.25
+        timeStep/viscousCoeff  | Cv, 1e-3 to 1                    | no       | 0.125
+    \endtable
+
 SourceFiles
     sphTimeIntegration.C
 

@@ -30,6 +30,13 @@ Usage
         deltaSPHCoeffs    { delta 0.1; }     // 0 <= delta <= 1
     \endverbatim
 
+    Where the entries comprise (in constant/sphProperties):
+    \table
+        Property             | Description                                    | Required | Default value
+        densityDiffusion     | deltaSPH or none                               | no       | none
+        deltaSPHCoeffs/delta | Coefficient delta, 0 to 1 (0: not compiled in) | no       | 0.1
+    \endtable
+
 SourceFiles
     deltaSPHI.H
 

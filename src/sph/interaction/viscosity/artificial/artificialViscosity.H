@@ -22,6 +22,13 @@ Usage
         artificialCoeffs { alpha 0.01; }    // 0 <= alpha <= 1
     \endverbatim
 
+    Where the entries comprise (in constant/sphProperties):
+    \table
+        Property               | Description               | Required | Default value
+        viscosity              | artificial                | yes      |
+        artificialCoeffs/alpha | Coefficient alpha, 0 to 1 | no       | 0.01
+    \endtable
+
 SourceFiles
     artificialViscosityI.H
 

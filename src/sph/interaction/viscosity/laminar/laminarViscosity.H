@@ -20,6 +20,13 @@ Usage
         laminarCoeffs   { nu 1e-6; }        // 0 <= nu <= 1e3 m^2/s
     \endverbatim
 
+    Where the entries comprise (in constant/sphProperties):
+    \table
+        Property         | Description                           | Required | Default value
+        viscosity        | laminar                               | no       | laminar
+        laminarCoeffs/nu | Kinematic viscosity (m^2/s), 0 to 1e3 | yes      |
+    \endtable
+
 SourceFiles
     laminarViscosityI.H
 

@@ -25,6 +25,16 @@ Usage
         LennardJonesCoeffs  { p1 12; p2 6; }   // optional: D, r0
     \endverbatim
 
+    Where the entries comprise (in constant/sphProperties):
+    \table
+        Property              | Description                      | Required | Default value
+        wallForce             | LennardJones or none             | no       | LennardJones
+        LennardJonesCoeffs/p1 | Repulsive exponent, 2 to 24      | no       | 12
+        LennardJonesCoeffs/p2 | Attractive exponent, 1 to p1 - 1 | no       | 6
+        LennardJonesCoeffs/r0 | Range (m), > 0                   | no       | dx
+        LennardJonesCoeffs/D  | Strength (m^2/s^2), > 0          | no       | 5 g H
+    \endtable
+
 SourceFiles
     LennardJonesI.H
 

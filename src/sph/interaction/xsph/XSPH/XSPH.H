@@ -20,6 +20,12 @@ Usage
         XSPH        { epsilon 0.03; }       // 0 <= epsilon <= 0.5
     \endverbatim
 
+    Where the entries comprise (in constant/sphProperties):
+    \table
+        Property     | Description                                                    | Required | Default value
+        XSPH/epsilon | Coefficient epsilon, 0 to 0.5 (0: the term is not compiled in) | no       | 0
+    \endtable
+
 SourceFiles
     XSPHI.H
 
