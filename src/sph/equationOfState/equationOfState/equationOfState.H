@@ -45,7 +45,7 @@ Usage
         <type>Coeffs/c0               | Reference sound speed (m/s), > 0   | no       | Liu's estimate
         <type>Coeffs/densityVariation | delta of the estimate, 1e-4 to 0.1 | no       | 0.01
         <type>Coeffs/U0               | Speed of the estimate (m/s), > 0   | no       | sqrt(2 g H)
-        TaitCoeffs/gamma              | Tait exponent                      | no       | 7
+        TaitCoeffs/gamma              | Tait exponent, 1 to 10             | no       | 7
     \endtable
 
 SourceFiles
