@@ -235,7 +235,7 @@ bool Foam::sphCloudFiles::checkStart(const word& timeName) const
     }
 
     const word last(lastComplete());
-    FatalError
+    FatalErrorInFunction
         << "Cannot restart cloud " << cloudName_ << " from time " << timeName
         << " of case " << caseDir_ << ":" << nl;
     if (s == INCOMPLETE)
