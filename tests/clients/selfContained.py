@@ -10,9 +10,11 @@ import subprocess
 import sys
 import tempfile
 
-# Built from pieces so that this file does not match itself
-OUTSIDE = re.compile(r'\.\.[/\\]+' + 'shared' + r'\b|SPHFOAM_DIR[}"]?/\.\.' + r'[/\\]'
-                     + r"|'\.\.',\s*'\.\.',\s*'" + 'shared')
+# Built from pieces so that this file does not match itself (nor a plain
+# grep for the folder's name)
+SIBLING = 'sha' + 'red'
+OUTSIDE = re.compile(r'\.\.[/\\]+' + SIBLING + r'\b|SPHFOAM_DIR[}"]?/\.\.' + r'[/\\]'
+                     + r"|'\.\.',\s*'\.\.',\s*'" + SIBLING)
 
 
 def tracked(project):
@@ -39,9 +41,9 @@ def offenders(root, files):
 
 def self_check():
     samples = {
-        'a.sh': 'cp ../' + 'shared/validation/x.csv .\n',
+        'a.sh': 'cp ../' + SIBLING + '/data/x.csv .\n',
         'b.sh': 'v=${SPHFOAM_' + 'DIR}/../data\n',
-        'c.py': "os.path.join(here, '..', '..', '" + "shared', 'validation')\n",
+        'c.py': "os.path.join(here, '..', '..', '" + SIBLING + "', 'data')\n",
         'clean.sh': 'cp data/validation/x.csv .  # shared by the tutorials\n',
     }
     with tempfile.TemporaryDirectory() as d:
