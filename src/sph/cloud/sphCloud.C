@@ -360,15 +360,7 @@ Foam::scalar Foam::sphCloud::maxSpeed() const
 
 Foam::scalar Foam::sphCloud::maxDensityDeviation() const
 {
-    scalar dev = 0;
-    forAll(particles_.rho, i)
-    {
-        if (particles_.kind[i] == sphParticles::FLUID)
-        {
-            dev = max(dev, mag(particles_.rho[i]/params_.rho0 - 1));
-        }
-    }
-    return dev;
+    return sphCloudSurvey(particles_, params_.rho0, GREAT).maxDensityDeviation;
 }
 
 

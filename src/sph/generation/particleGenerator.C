@@ -13,7 +13,6 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "particleGenerator.H"
-#include "emptyDirection.H"
 
 Foam::particleGenerator::particleGenerator(const fvMesh& mesh, const scalar dx)
 :
@@ -21,8 +20,7 @@ Foam::particleGenerator::particleGenerator(const fvMesh& mesh, const scalar dx)
     dx_(dx),
     nDim_(mesh.nSolutionD()),
     meshBounds_(mesh.points(), false),
-    emptyDir_(emptyDirection(mesh.solutionD(), meshBounds_).dir()),
-    midPlane_(emptyDirection(mesh.solutionD(), meshBounds_).midPlane())
+    empty_(mesh.solutionD(), meshBounds_)
 {
     if (nDim_ < 2)
     {
@@ -38,9 +36,7 @@ Foam::particleGenerator::particleGenerator(const fvMesh& mesh, const scalar dx)
 
 Foam::label Foam::particleGenerator::findCell(const point& p) const
 {
-    point q(p);
-    if (emptyDir_ >= 0) q[emptyDir_] = midPlane_;
-    return mesh_.findCell(q);
+    return mesh_.findCell(empty_.onPlane(p));
 }
 
 

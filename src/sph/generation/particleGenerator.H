@@ -54,6 +54,7 @@ SourceFiles
 #include "fluidRegion.H"
 #include "PtrList.H"
 #include "Pair.H"
+#include "emptyDirection.H"
 
 namespace Foam
 {
@@ -68,10 +69,8 @@ class particleGenerator
 
     boundBox meshBounds_;
 
-    //- Direction index of the empty direction (-1 in 3D) and its
-    //  mid-plane (emptyDirection)
-    label emptyDir_;
-    scalar midPlane_;
+    //- The empty direction of a 2D mesh and its mid-plane
+    const emptyDirection empty_;
 
     //- Mesh cell holding p (2D: p on the mid-plane), -1 outside
     label findCell(const point& p) const;
@@ -83,7 +82,7 @@ public:
     particleGenerator(const fvMesh& mesh, const scalar dx);
 
     label nDim() const { return nDim_; }
-    label emptyDir() const { return emptyDir_; }
+    label emptyDir() const { return empty_.dir(); }
 
     //- Particle mass, rho0 dx^d
     scalar mass(const scalar rho0) const;

@@ -30,7 +30,7 @@ Foam::Pair<Foam::scalar> Foam::particleGenerator::estimate
 {
     // Per unit thickness in 2D
     const scalar thickness =
-        emptyDir_ >= 0 ? meshBounds_.span()[emptyDir_] : scalar(1);
+        empty_.dir() >= 0 ? meshBounds_.span()[empty_.dir()] : scalar(1);
     const scalar cellVolume = Foam::pow(dx_, nDim_)*thickness;
 
     scalar nFluid = 0;
@@ -47,7 +47,7 @@ Foam::Pair<Foam::scalar> Foam::particleGenerator::estimate
         scalar lattice = 1;
         for (direction d = 0; d < 3; ++d)
         {
-            if (label(d) != emptyDir_)
+            if (label(d) != empty_.dir())
             {
                 lattice *= std::floor(bb.span()[d]/dx_ + 1e-6);
             }

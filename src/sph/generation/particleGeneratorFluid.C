@@ -140,9 +140,9 @@ Foam::label Foam::particleGenerator::fluid
         const boundBox& rb = region.bounds();
         boundBox bb(max(rb.min(), meshBounds_.min()), min(rb.max(), meshBounds_.max()));
 
-        if (emptyDir_ >= 0 && region.shape() != fluidRegion::CELLS)
+        if (empty_.dir() >= 0 && region.shape() != fluidRegion::CELLS)
         {
-            const label e = emptyDir_;
+            const label e = empty_.dir();
             if (region.shape() == fluidRegion::SPHERE)
             {
                 FatalIOErrorInFunction(fluidDict)
@@ -180,7 +180,7 @@ Foam::label Foam::particleGenerator::fluid
         Vector<label> n(1, 1, 1);
         for (direction d = 0; d < 3; ++d)
         {
-            if (label(d) != emptyDir_)
+            if (label(d) != empty_.dir())
             {
                 n[d] = label(bb.span()[d]/dx_ + 1e-6);
             }
@@ -192,7 +192,7 @@ Foam::label Foam::particleGenerator::fluid
         for (label i = 0; i < n.x(); ++i)
         {
             point p = bb.min() + dx_*vector(i + 0.5, j + 0.5, k + 0.5);
-            if (emptyDir_ >= 0) p[emptyDir_] = midPlane_;
+            p = empty_.onPlane(p);
 
             const label celli = findCell(p);
             if (celli < 0 || !region.contains(p, celli) || placed.near(p))

@@ -55,7 +55,7 @@ Foam::label Foam::particleGenerator::walls
     pointHash clearance(dx_, 0.9*dx_);
     const label n0 = particles.size();
     vector eDir(Zero);
-    if (emptyDir_ >= 0) eDir[emptyDir_] = 1;
+    if (empty_.dir() >= 0) eDir[empty_.dir()] = 1;
 
     forAll(patchIds, pi)
     {
@@ -83,7 +83,7 @@ Foam::label Foam::particleGenerator::walls
 
         // Tangent frame: in 2D t1 lies in the plane of the case
         vector t1, t2;
-        if (emptyDir_ >= 0)
+        if (empty_.dir() >= 0)
         {
             t1 = eDir ^ n;
             t1 /= mag(t1);
@@ -113,20 +113,20 @@ Foam::label Foam::particleGenerator::walls
             const scalar s1 = (pts[i] - o) & t1, s2 = (pts[i] - o) & t2;
             if (mag(s1 - lo1) < tol) extend[0] = true;
             if (mag(s1 - hi1) < tol) extend[1] = true;
-            if (emptyDir_ < 0 && mag(s2 - lo2) < tol) extend[2] = true;
-            if (emptyDir_ < 0 && mag(s2 - hi2) < tol) extend[3] = true;
+            if (empty_.dir() < 0 && mag(s2 - lo2) < tol) extend[2] = true;
+            if (empty_.dir() < 0 && mag(s2 - hi2) < tol) extend[3] = true;
         }
 
         const label n1 = max(label(1), label(std::round((hi1 - lo1)/dx_)));
         const scalar ds1 = (hi1 - lo1)/n1;
         const label n2 =
-            emptyDir_ >= 0 ? 1 : max(label(1), label(std::round((hi2 - lo2)/dx_)));
-        const scalar ds2 = emptyDir_ >= 0 ? 0 : (hi2 - lo2)/n2;
+            empty_.dir() >= 0 ? 1 : max(label(1), label(std::round((hi2 - lo2)/dx_)));
+        const scalar ds2 = empty_.dir() >= 0 ? 0 : (hi2 - lo2)/n2;
 
         const label i0 = extend[0] ? -label(std::ceil(layers*dx_/ds1)) : 0;
         const label i1 = n1 + (extend[1] ? label(std::ceil(layers*dx_/ds1)) : 0);
-        const label j0 = (emptyDir_ < 0 && extend[2]) ? -label(std::ceil(layers*dx_/ds2)) : 0;
-        const label j1 = n2 + ((emptyDir_ < 0 && extend[3]) ? label(std::ceil(layers*dx_/ds2)) : 0);
+        const label j0 = (empty_.dir() < 0 && extend[2]) ? -label(std::ceil(layers*dx_/ds2)) : 0;
+        const label j1 = n2 + ((empty_.dir() < 0 && extend[3]) ? label(std::ceil(layers*dx_/ds2)) : 0);
 
         label added = 0;
         for (label k = 0; k < layers; ++k)
@@ -136,7 +136,7 @@ Foam::label Foam::particleGenerator::walls
             point p =
                 o + (lo1 + (i + 0.5)*ds1)*t1 + (lo2 + (j + 0.5)*ds2)*t2
               + ((k + 0.5)*dx_)*n;
-            if (emptyDir_ >= 0) p[emptyDir_] = midPlane_;
+            p = empty_.onPlane(p);
 
             if (findCell(p) >= 0 || placed.near(p)) continue;
 

@@ -111,18 +111,9 @@ sphParticles scene()
 
 
 // kernel, viscosity, XSPH|none, wallForce, densityDiffusion of a table key
-// weaklyCompressible<k,v,x,w,d>
 wordList parts(const word& key)
 {
-    const std::string s(key.substr(key.find('<') + 1));
-    wordList w;
-    std::string cur;
-    for (const char c : s)
-    {
-        if (c == ',' || c == '>') { w.append(word(cur)); cur.clear(); }
-        else cur += c;
-    }
-    return w;
+    return sphInteraction::parts(key);
 }
 
 

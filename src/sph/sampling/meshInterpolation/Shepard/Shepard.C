@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "Shepard.H"
+#include "kernelFit.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -38,6 +39,6 @@ void Foam::sphMeshInterpolations::Shepard::coefficients
     bool& fallback
 ) const
 {
-    shepard(S, c0, c);
+    sphKernelFit::shepard(S, c0, c);
     fallback = false;
 }

@@ -6,7 +6,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "sphMeshInterpolation.H"
-#include "kernelFit.H"
 #include "emptyDirection.H"
 #include "sphCheck.H"
 #include "boundBox.H"
@@ -19,17 +18,6 @@ namespace Foam
 
 
 // * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
-
-void Foam::sphMeshInterpolation::shepard
-(
-    const scalar S,
-    scalar& c0,
-    vector& c
-)
-{
-    sphKernelFit::shepard(S, c0, c);
-}
-
 
 template<class Type>
 Foam::tmp<Foam::Field<Type>>

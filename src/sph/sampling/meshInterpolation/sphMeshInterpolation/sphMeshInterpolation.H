@@ -98,9 +98,6 @@ protected:
         bool& fallback
     ) const = 0;
 
-    //- Shepard's coefficients (used as the fallback)
-    static void shepard(const scalar S, scalar& c0, vector& c);
-
     template<class Type>
     tmp<Field<Type>> interpolateType(const UList<Type>& f) const;
 
