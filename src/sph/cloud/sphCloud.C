@@ -114,11 +114,17 @@ void Foam::sphCloud::generate()
 }
 
 
-void Foam::sphCloud::evaluate()
+void Foam::sphCloud::evaluate(const scalar t)
 {
     eos_->pressure(particles_.rho, particles_.p);
     search_->build(particles_.x);
-    interaction_->rates(particles_, *search_, g_, rates_);
+    boundary_->correct(particles_, *search_, *eos_, motion_.get(), t);
+    interaction_->rates
+    (
+        particles_, *search_, g_,
+        boundary_->velocity(particles_), boundary_->evolvesWallDensity(),
+        rates_
+    );
     ratesCurrent_ = true;
 }
 
@@ -239,9 +245,10 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     eos_->pressure(particles_.rho, particles_.p);
 
     const bool haveWalls = particles_.count(sphParticles::FLUID) < particles_.size();
+    boundary_ = wallBoundary::New(dict_, mesh_, params_, *kernel_);
     interaction_ = sphInteraction::New(dict_, params_, kernel_->type(), haveWalls);
     eos_->checkViscousBound(interaction_->nu(), params_.fluidHeight);
-    integrator_ = sphTimeIntegration::New(dict_, params_.rho0);
+    integrator_ = sphTimeIntegration::New(dict_);
 
     // Grid over the mesh and the wall layers behind it
     boundBox bb(mesh.points(), false);
@@ -281,7 +288,7 @@ Foam::scalar Foam::sphCloud::maxDeltaT()
 {
     if (!ratesCurrent_)
     {
-        evaluate();
+        evaluate(time().value());
     }
 
     scalar rhoMax = 0, f2Max = 0;
@@ -310,24 +317,26 @@ Foam::scalar Foam::sphCloud::maxDeltaT()
 
 void Foam::sphCloud::evolve()
 {
-    if (!ratesCurrent_)
-    {
-        evaluate();
-    }
-
-    // Moving walls at each stage time of the integrator and at the end
+    // Moving walls at each stage time of the integrator and at the end;
+    // the wall model constrains the wall state after each stage
     const scalar dt = time().deltaTValue();
     const scalar t0 = time().value() - dt;
+    if (!ratesCurrent_)
+    {
+        evaluate(t0);
+    }
     integrator_->advance
     (
         particles_, rates_,
         [this, t0](const scalar tau)
         {
+            boundary_->constrain(particles_);
             if (motion_) motion_->move(particles_, t0 + tau);
-            evaluate();
+            evaluate(t0 + tau);
         },
         dt
     );
+    boundary_->constrain(particles_);
     if (motion_)
     {
         motion_->move(particles_, time().value());

@@ -32,6 +32,7 @@ Usage
         smoothingRatio   1.3;               // h/dx, 1 to 3
         kernel           cubicSpline;
         walls            { patches (leftWall rightWall lowerWall); layers 4; }
+        wallBoundary     Adami;             // dynamic | Adami (wallBoundary)
                                             // + motion { <patch> {...} } (wallMotion)
         fluid            { source setFieldsDict; }
         reorderInterval  20;                // steps between sorts by cell
@@ -49,6 +50,7 @@ Usage
         walls/patches          | Planar patches with wall particles behind them   | no       | none
         walls/layers           | Wall layers, 1 to 10                             | no       | 4
         walls/motion           | Prescribed motion per patch (wallMotion)         | no       | none
+        wallBoundary           | Wall model: dynamic or Adami (wallBoundary)      | no       | dynamic
         fluid/source           | setFieldsDict, regions or alpha                  | no       | setFieldsDict
         reorderInterval        | Steps between sorts by cell, 1 to 100000         | no       | 20
         maxDensityVariation    | Divergence stop on abs(rho/rho0 - 1), 1e-3 to 10 | no       | 0.2
@@ -80,6 +82,7 @@ SourceFiles
 #include "linkedCellList.H"
 #include "equationOfState.H"
 #include "sphInteraction.H"
+#include "wallBoundary.H"
 #include "sphTimeIntegration.H"
 #include "wallMotion.H"
 
@@ -102,6 +105,7 @@ class sphCloud
 
     autoPtr<sphKernel> kernel_;
     autoPtr<equationOfState> eos_;
+    autoPtr<wallBoundary> boundary_;
     autoPtr<sphInteraction> interaction_;
     autoPtr<sphTimeIntegration> integrator_;
     autoPtr<linkedCellList> search_;
@@ -132,8 +136,9 @@ class sphCloud
         //  more memory than the machine has available (sphCloudMemory.C)
         void checkMemory(const scalar nFluid, const scalar nWall) const;
 
-        //- Recompute p, the neighbour grid and the rates
-        void evaluate();
+        //- Recompute p, the neighbour grid, the wall state at time t and
+        //  the rates
+        void evaluate(const scalar t);
 
         //- Sort all particle fields by cell
         void reorder();
@@ -170,6 +175,7 @@ public:
         const sphParameters& parameters() const { return params_; }
         const sphKernel& kernel() const { return *kernel_; }
         const equationOfState& eos() const { return *eos_; }
+        const wallBoundary& boundary() const { return *boundary_; }
         const IOdictionary& dict() const { return dict_; }
 
         //- Prescribed wall motion, null when every wall is fixed

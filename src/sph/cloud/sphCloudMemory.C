@@ -74,6 +74,7 @@ Foam::label Foam::sphCloud::bytesPerParticle()
     return sphParticles::bytesPerParticle()
         + sphRates::bytesPerParticle()
         + sphTimeIntegration::bytesPerParticle()
+        + wallBoundary::bytesPerParticle()
         + linkedCellList::bytesPerParticle();
 }
 

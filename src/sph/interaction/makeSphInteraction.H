@@ -5,10 +5,12 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Description
-    makeSphInteraction(kernel, viscosity, XSPH, wallForce, densityDiffusion)
-    compiles and registers one weaklyCompressible combination, in the
-    manner of makeThermo.H. The combinations compiled are listed, one line
-    each, in combinations/ (one .C per kernel): the one list there is.
+    makeSphInteraction(formulation, kernel, viscosity, XSPH, wallForce,
+    densityDiffusion) compiles and registers one combination, in the manner
+    of makeThermo.H: the formulation (weaklyCompressible or Riemann) is the
+    class template, the others its policies. The combinations compiled are
+    listed, one line each, in combinations/ (one .C per kernel and
+    formulation): the one list there is.
 
 \*---------------------------------------------------------------------------*/
 
@@ -16,26 +18,27 @@ Description
 #define makeSphInteraction_H
 
 #include "weaklyCompressible.H"
+#include "Riemann.H"
 #include "addToRunTimeSelectionTable.H"
 
-#define makeSphInteraction(K, V, X, WF, DD)                                       \
+#define makeSphInteraction(F, K, V, X, WF, DD)                                \
     namespace Foam                                                            \
     {                                                                         \
-        typedef weaklyCompressible                                            \
+        typedef F                                                             \
         <                                                                     \
-            sphKernels::K, sphViscosityModels::V, sphXsphModels::X, sphWallForceModels::WF,     \
-            sphDensityDiffusionModels::DD                                           \
-        > weaklyCompressible##K##V##X##WF##DD;                                \
+            sphKernels::K, sphViscosityModels::V, sphXsphModels::X,           \
+            sphWallForceModels::WF, sphDensityDiffusionModels::DD             \
+        > F##K##V##X##WF##DD;                                                 \
                                                                               \
         defineTemplateTypeNameAndDebugWithName                                \
         (                                                                     \
-            weaklyCompressible##K##V##X##WF##DD,                                  \
+            F##K##V##X##WF##DD,                                               \
             (                                                                 \
-                word("weaklyCompressible<") + sphKernels::K::typeName() + ',' \
-              + sphViscosityModels::V::typeName() + ','                             \
-              + sphXsphModels::X::typeName() + ','                                  \
-              + sphWallForceModels::WF::typeName() + ','                            \
-              + sphDensityDiffusionModels::DD::typeName() + '>'                     \
+                word(#F "<") + sphKernels::K::typeName() + ','                \
+              + sphViscosityModels::V::typeName() + ','                       \
+              + sphXsphModels::X::typeName() + ','                            \
+              + sphWallForceModels::WF::typeName() + ','                      \
+              + sphDensityDiffusionModels::DD::typeName() + '>'               \
             ).c_str(),                                                        \
             0                                                                 \
         );                                                                    \
@@ -43,7 +46,7 @@ Description
         addToRunTimeSelectionTable                                            \
         (                                                                     \
             sphInteraction,                                                   \
-            weaklyCompressible##K##V##X##WF##DD,                                  \
+            F##K##V##X##WF##DD,                                               \
             dictionary                                                        \
         );                                                                    \
     }

@@ -53,7 +53,9 @@ bool Foam::functionObjects::damBreakGauges::read(const dictionary& dict)
 bool Foam::functionObjects::damBreakGauges::fromCloud
 (
     scalar& front,
-    scalar& top
+    scalar& top,
+    scalar& frontHighest,
+    scalar& topHighest
 ) const
 {
     const sphCloud* cloudPtr = findCloud();
@@ -62,15 +64,24 @@ bool Foam::functionObjects::damBreakGauges::fromCloud
     const scalar dx = cloudPtr->parameters().dx;
     const scalar band = band_*dx;
 
-    front = wall_;
-    top = floor_;
+    frontHighest = wall_;
+    topHighest = floor_;
     forAll(P.x, i)
     {
         if (P.kind[i] != sphParticles::FLUID) continue;
         const point& x = P.x[i];
-        if (x.y() - floor_ < band) front = max(front, x.x() + 0.5*dx);
-        if (x.x() - wall_ < band) top = max(top, x.y() + 0.5*dx);
+        if (x.y() - floor_ < band) frontHighest = max(frontHighest, x.x() + 0.5*dx);
+        if (x.x() - wall_ < band) topHighest = max(topHighest, x.y() + 0.5*dx);
     }
+
+    // Along the floor and up the wall, to the far side of the mesh
+    const boundBox bb(mesh_.bounds());
+    const sphSampling sampling(*cloudPtr);
+    const point corner(wall_, floor_, bb.centre().z());
+    const vector ex(1, 0, 0), ey(0, 1, 0);
+    const scalar ds = 0.25*dx;
+    front = wall_ + sampling.level(corner, ex, bb.max().x() - wall_, ds, ey, band);
+    top = floor_ + sampling.level(corner, ey, bb.max().y() - floor_, ds, ex, band);
     return true;
 }
 
@@ -200,8 +211,12 @@ Foam::scalar Foam::functionObjects::damBreakGauges::magG() const
 bool Foam::functionObjects::damBreakGauges::write()
 {
     scalar front = wall_, top = floor_;
+    scalar frontHighest = wall_, topHighest = floor_;
+    const bool cloud = fieldName_.empty();
     const bool ok =
-        fieldName_.empty() ? fromCloud(front, top) : fromField(front, top);
+        cloud
+      ? fromCloud(front, top, frontHighest, topHighest)
+      : fromField(front, top);
     if (!ok)
     {
         return false;
@@ -215,10 +230,17 @@ bool Foam::functionObjects::damBreakGauges::write()
 
     if (openCsv("damBreak.csv"))
     {
-        file_() << "t,T,Z_a,H_2a" << nl;
+        file_() << "t,T,Z_a,H_2a" << (cloud ? ",Z_a_highest,H_2a_highest" : "")
+            << nl;
     }
 
     file_() << t << ',' << T << ',' << (front - wall_)/a_ << ','
-            << (top - floor_)/(2*a_) << endl;
+            << (top - floor_)/(2*a_);
+    if (cloud)
+    {
+        file_() << ',' << (frontHighest - wall_)/a_ << ','
+            << (topHighest - floor_)/(2*a_);
+    }
+    file_() << endl;
     return true;
 }

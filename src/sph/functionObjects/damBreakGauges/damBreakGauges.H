@@ -16,9 +16,17 @@ Description
         Z/a  = (front - wall)/a
         H/2a = (top - floor)/(2a)
 
-    Particles: front = furthest fluid particle within `band` of the floor,
-    top = highest fluid particle within `band` of the wall, both plus dx/2
-    (a particle stands for a cell of width dx).
+    Particles (kernel-sum gauges, sphSampling::level): front = where the
+    wall-corrected water fraction, averaged over a band of `band` particle
+    spacings above the floor, first falls through 1/2 going from the wall
+    (the water layer thins below band/2: one dx by default); top = the same
+    up the wall, averaged over `band` from the wall into the tank. Sampled
+    every dx/4 and interpolated: sub-particle resolution. The columns
+    Z_a_highest, H_2a_highest give the older gauge: the furthest fluid
+    particle within `band` of the floor, the highest within `band` of the
+    wall, both plus dx/2 (a particle stands for a cell of width dx), which
+    moves in steps of one particle row (a quantisation error of about
+    dx/sqrt(12)).
 
     Field: along the bottom row of cells (centres within the first cell
     layer above the floor) front is the last alpha = 0.5 crossing,
@@ -30,7 +38,7 @@ Description
     g comes from constant/g.
 
     Written to postProcessing/<name>/<startTime>/damBreak.csv with columns
-    t, T, Z_a, H_2a.
+    t, T, Z_a, H_2a (and Z_a_highest, H_2a_highest from a cloud).
 
 Usage
     In system/controlDict:
@@ -91,7 +99,14 @@ class damBreakGauges
     word fieldName_;
 
     //- front and top from the particles of the cloud; false if none
-    bool fromCloud(scalar& front, scalar& top) const;
+    //- Kernel-sum front and top, and the highest-particle ones
+    bool fromCloud
+    (
+        scalar& front,
+        scalar& top,
+        scalar& frontHighest,
+        scalar& topHighest
+    ) const;
 
     //- front and top from the volume fraction field; false if none
     bool fromField(scalar& front, scalar& top) const;

@@ -59,7 +59,6 @@ bool Foam::functionObjects::waveGauges::write()
     const sphParameters& par = cloudPtr->parameters();
     const vector up = mag(par.g) > 0 ? -par.g/mag(par.g) : vector(0, 1, 0);
     const scalar ds = resolution_*par.dx;
-    const label nSamples = label(height_/ds) + 1;
     const sphSampling sampling(*cloudPtr);
 
     if (openCsv("waveGauges.csv"))
@@ -73,17 +72,7 @@ bool Foam::functionObjects::waveGauges::write()
     forAll(points_, gi)
     {
         const point& base = points_[gi];
-        scalar surface = 0;
-        scalar phiBelow = sampling.fluidFraction(base);
-        for (label k = 1; k < nSamples; ++k)
-        {
-            const scalar phi = sampling.fluidFraction(base + (k*ds)*up);
-            if (phiBelow >= 0.5 && phi < 0.5)
-            {
-                surface = (k - 1 + (phiBelow - 0.5)/(phiBelow - phi))*ds;
-            }
-            phiBelow = phi;
-        }
+        const scalar surface = sampling.level(base, up, height_, ds);
         file_() << ',' << (base & up) + surface - datum_;
     }
     file_() << endl;

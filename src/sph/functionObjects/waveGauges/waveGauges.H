@@ -10,13 +10,15 @@ Class
 Description
     Free-surface elevation of an sphCloud at gauge positions.
 
-    Along the vertical line (along -g) from each gauge point the kernel
-    fluid fraction phi(y) = sum_b V_b W (sphSampling) is sampled every
-    `resolution` dx; the surface is the highest height where phi falls
-    through 0.5, interpolated linearly between the samples around it. For
-    a lattice of spacing dx, phi = 0.5 lies dx/2 above the top particles:
-    where the fluid's own volume ends. Splashes above the column count
-    (highest crossing). No crossing (a dry gauge): the gauge point's height.
+    Up the vertical line (along -g) from each gauge point the wall-corrected
+    water fraction (sphSampling::wetFraction, as alpha.sph) is sampled
+    every `resolution` dx; the surface is the first height where it falls
+    through 1/2, interpolated linearly between the samples around it
+    (sphSampling::level; DualSPHysics' GaugeSwl finds the first crossing
+    the same way). For a lattice of spacing dx that lies dx/2 above the top
+    particles: where the fluid's own volume ends. Spray above the first
+    crossing does not count; a gauge on a wall reads the same as one in the
+    open. A gauge dry at its base reads the base's height.
 
     Written to postProcessing/<name>/<startTime>/waveGauges.csv: columns
     t, then the elevation above `datum` of each gauge (eta_0, eta_1, ...),

@@ -20,8 +20,8 @@ namespace Foam
 
 Foam::wordList Foam::sphInteraction::parts(const word& key)
 {
-    // weaklyCompressible<kernel,viscosity,XSPH,wallForce,densityDiffusion>
-    wordList w;
+    // formulation<kernel,viscosity,XSPH,wallForce,densityDiffusion>
+    wordList w(1, word(key.substr(0, key.find('<'))));
     std::string cur;
     for (const char c : key.substr(key.find('<') + 1))
     {
@@ -34,13 +34,16 @@ Foam::wordList Foam::sphInteraction::parts(const word& key)
 
 void Foam::sphInteraction::printChoices(Ostream& os, const wordList& asked)
 {
-    static const char* families[5] =
-        {"kernel", "viscosity", "XSPH", "wallForce", "densityDiffusion"};
+    static const char* families[6] =
+    {
+        "formulation", "kernel", "viscosity", "XSPH", "wallForce",
+        "densityDiffusion"
+    };
 
     const wordList keys(dictionaryConstructorTablePtr_->sortedToc());
 
     // The names each family has, from the compiled combinations
-    List<DynamicList<word>> names(5);
+    List<DynamicList<word>> names(6);
     label nearest = labelMax;
     for (const word& key : keys)
     {
@@ -53,7 +56,7 @@ void Foam::sphInteraction::printChoices(Ostream& os, const wordList& asked)
         }
         nearest = min(nearest, d);
     }
-    for (label k = 0; k < 5; ++k)
+    for (label k = 0; k < 6; ++k)
     {
         os  << "    " << families[k] << ": " << names[k] << nl;
     }
@@ -79,6 +82,10 @@ Foam::autoPtr<Foam::sphInteraction> Foam::sphInteraction::New
     const bool haveWalls
 )
 {
+    const word formulation
+    (
+        dict.getOrDefault<word>("formulation", "weaklyCompressible")
+    );
     const word viscosity(dict.getOrDefault<word>("viscosity", "laminar"));
 
     // epsilon 0 or delta 0: the loop without the term
@@ -104,7 +111,7 @@ Foam::autoPtr<Foam::sphInteraction> Foam::sphInteraction::New
 
     const word name
     (
-        "weaklyCompressible<" + kernel + ',' + viscosity + ','
+        formulation + '<' + kernel + ',' + viscosity + ','
       + (xsph ? "XSPH" : "none") + ',' + wallForce + ',' + diffusion + '>'
     );
 
@@ -114,13 +121,14 @@ Foam::autoPtr<Foam::sphInteraction> Foam::sphInteraction::New
     {
         const wordList asked
         ({
-            kernel, viscosity, word(xsph ? "XSPH" : "none"), wallForce,
+            formulation, kernel, viscosity, word(xsph ? "XSPH" : "none"), wallForce,
             diffusion
         });
         OStringStream choices;
         printChoices(choices, asked);
         FatalIOErrorInFunction(dict)
-            << "Unknown combination kernel " << kernel << ", viscosity "
+            << "Unknown combination formulation " << formulation
+            << ", kernel " << kernel << ", viscosity "
             << viscosity << ", XSPH " << (xsph ? "on" : "off")
             << ", wallForce " << wallForce
             << ", densityDiffusion " << diffusion << " in " << dict.name()

@@ -12,9 +12,12 @@ Description
     giving dU/dt, drho/dt and the XSPH correction. The concrete classes are
     compile-time compositions of a kernel and per-pair policies (viscosity,
     XSPH, wall force, density diffusion), the way thermophysics composes
-    thermoType, so a term a case switches off is not in its loop at all. New() composes the name
+    thermoType, so a term a case switches off is not in its loop at all.
+    The formulation is the class template: weaklyCompressible (Monaghan's
+    pressure gradient, artificial viscosity available) or Riemann (Zhang,
+    Hu & Adams 2017). New() composes the name
 
-        weaklyCompressible<kernel,viscosity,XSPH|none,wallForce,densityDiffusion>
+        formulation<kernel,viscosity,XSPH|none,wallForce,densityDiffusion>
 
     from constant/sphProperties and looks it up; combinations/ (one .C per kernel) is the
     one list of compiled combinations (one line each), and a combination
@@ -22,6 +25,7 @@ Description
 
 Usage
     \verbatim
+        formulation weaklyCompressible;  // weaklyCompressible | Riemann
         kernel      cubicSpline;
         viscosity   laminar;
         XSPH        { epsilon 0.03; }
@@ -61,12 +65,12 @@ public:
         (dict, params)
     );
 
-    //- kernel, viscosity, XSPH, wallForce, densityDiffusion of a key of
-    //  the selection table
+    //- formulation, kernel, viscosity, XSPH, wallForce, densityDiffusion
+    //  of a key of the selection table
     static wordList parts(const word& key);
 
     //- The names of each family and the compiled combinations fewest
-    //  models away from asked (the five parts)
+    //  models away from asked (the six parts)
     static void printChoices(Ostream& os, const wordList& asked);
 
     //- The combination the dictionary selects, with the kernel the cloud
@@ -87,12 +91,17 @@ public:
     //- Kinematic viscosity (for the viscous time-step limit)
     virtual scalar nu() const = 0;
 
-    //- Rates of all particles; p must be up to date
+    //- Rates of all particles; p must be up to date, and the wall
+    //  particles' p, rho set by the wall model. Uwall: the velocity each
+    //  wall particle presents to the viscous term (and the Riemann states);
+    //  wallDensity: whether wall particles evolve a density.
     virtual void rates
     (
         const sphParticles& particles,
         const linkedCellList& search,
         const vector& g,
+        const UList<vector>& Uwall,
+        const bool wallDensity,
         sphRates& r
     ) const = 0;
 };

@@ -17,11 +17,14 @@ Description
         du_a/dt   = - sum_b m_b (p_a/rho_a^2 + p_b/rho_b^2) grad_a W_ab
                     + viscous term + wall force + g                  (eq. 8)
 
-    Wall particles are dynamic boundaries (Crespo et al. 2007): they take
-    part in both sums with a density from the continuity equation (fluid
-    neighbours only: wall-wall pairs of one rigid wall have u_ab = 0), are
-    never moved by the fluid, and so push back through their pressure in
-    addition to any Lennard-Jones force.
+    Wall particles take part in both sums with the pressure and density the
+    wall model gives them (wallBoundary). With dynamic walls they evolve a
+    density by the continuity equation (fluid neighbours only: wall-wall
+    pairs of one rigid wall have u_ab = 0); with Adami walls they are set by
+    the wall pass and skipped here. The continuity term takes the wall's
+    prescribed velocity, the viscous term the velocity the wall model
+    presents (a no-slip mirror for Adami). A Lennard-Jones force may act on
+    top of either.
 
     The sweep gathers into particle a only, so OpenMP needs no atomics.
 
@@ -76,6 +79,8 @@ public:
         const sphParticles& particles,
         const linkedCellList& search,
         const vector& g,
+        const UList<vector>& Uwall,
+        const bool wallDensity,
         sphRates& r
     ) const;
 };

@@ -18,6 +18,8 @@ void Foam::weaklyCompressible
     const sphParticles& P,
     const linkedCellList& search,
     const vector& g,
+    const UList<vector>& Uwall,
+    const bool wallDensity,
     sphRates& R
 ) const
 {
@@ -39,6 +41,12 @@ void Foam::weaklyCompressible
 
         if (kind[a] != sphParticles::FLUID)
         {
+            if (!wallDensity)
+            {
+                R.drhodt[a] = 0;
+                R.dUdt[a] = Zero;
+                continue;
+            }
             search.forEachNeighbour
             (
                 a, x,
@@ -77,7 +85,9 @@ void Foam::weaklyCompressible
 
                 if constexpr (Viscosity::enabled)
                 {
-                    acc += viscosity_.accel(mb, rhoA, rhoB, rab, uab, r2, F);
+                    const vector uabV =
+                        kind[b] == sphParticles::FLUID ? uab : ua - Uwall[b];
+                    acc += viscosity_.accel(mb, rhoA, rhoB, rab, uabV, r2, F);
                 }
                 if (kind[b] == sphParticles::FLUID)
                 {

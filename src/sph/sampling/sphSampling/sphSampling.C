@@ -110,6 +110,69 @@ Foam::scalar Foam::sphSampling::fluidFraction(const point& x0) const
 }
 
 
+Foam::scalar Foam::sphSampling::wetFraction(const point& x0) const
+{
+    const point x(onPlane(x0));
+    const sphParticles& P = cloud_.particles();
+    const sphKernel& W = cloud_.kernel();
+    scalar Sf = 0, Sw = 0;
+    search_.forEachNear
+    (
+        x, P.x,
+        [&](const label b, const vector&, const scalar r2)
+        {
+            const scalar VW = P.m[b]/P.rho[b]*W.W(Foam::sqrt(r2));
+            (P.kind[b] == sphParticles::FLUID ? Sf : Sw) += VW;
+        }
+    );
+    return wallCorrected(Sf, Sw);
+}
+
+
+Foam::scalar Foam::sphSampling::level
+(
+    const point& start,
+    const vector& dir,
+    const scalar length,
+    const scalar ds,
+    const vector& across,
+    const scalar width
+) const
+{
+    // Mean over nBand points spread evenly across the band
+    const label nBand = width > 0 ? max(label(width/ds + 0.5), 1) : 1;
+    auto wet = [&](const point& x)
+    {
+        if (width <= 0) return wetFraction(x);
+        scalar sum = 0;
+        for (label j = 0; j < nBand; ++j)
+        {
+            sum += wetFraction(x + ((j + 0.5)*width/nBand)*across);
+        }
+        return sum/nBand;
+    };
+
+    scalar below = wet(start);
+    if (below < 0.5)
+    {
+        return 0;
+    }
+    const label n = max(label(length/ds), 1);
+    for (label k = 1; k <= n; ++k)
+    {
+        const scalar s = min(k*ds, length);
+        const scalar phi = wet(start + s*dir);
+        if (phi < 0.5)
+        {
+            const scalar s0 = (k - 1)*ds;
+            return s0 + (below - 0.5)/max(below - phi, SMALL)*(s - s0);
+        }
+        below = phi;
+    }
+    return length;
+}
+
+
 Foam::scalar Foam::sphSampling::pressure
 (
     const point& x,

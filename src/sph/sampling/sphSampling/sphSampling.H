@@ -15,6 +15,10 @@ Description
     contribute; V_b = m_b/rho_b and p_b = p(rho_b) of the current density.
 
         fluid fraction   phi(x) = sum_b V_b W(|x - x_b|)
+        wet fraction     phi(x)/(1 - sum_w V_w W(|x - x_w|)), over the
+                         wall particles w (alpha.sph's wall correction)
+        surface level    where the wet fraction falls through 1/2 along
+                         a line (the gauges)
 
         pressure, shepard:
             p(x) = sum_b p_b V_b W / sum_b V_b W
@@ -97,6 +101,37 @@ public:
 
     //- sum_b V_b W over fluid particles
     scalar fluidFraction(const point& x) const;
+
+    //- The volume fraction of water corrected for the part of the support
+    //  behind walls, as sphToMesh's alpha.sph: S_f/(1 - S_w) clipped to
+    //  [0, 1], S_w = sum V_w W over the wall particles, so
+    //  that it reads 1 in water on a wall as well as in the open
+    scalar wetFraction(const point& x) const;
+
+    //- The correction itself (shared with sphMeshInterpolation)
+    static scalar wallCorrected(const scalar Sf, const scalar Sw)
+    {
+        return min(max(Sf/max(1 - Sw, 0.1), scalar(0)), scalar(1));
+    }
+
+    //- Free-surface level along a line: the distance from start along
+    //  the unit vector dir at which the wet fraction, averaged across a
+    //  band of the given width along `across` (0: the line itself), first
+    //  falls through 1/2; sampled every ds up to length and interpolated
+    //  linearly between samples. A kernel-sum gauge with sub-particle
+    //  resolution, as DualSPHysics' GaugeSwl, but wall-corrected so that
+    //  it may sit on a wall; the band makes a layer thinner than half its
+    //  width (a surge's toe, a gap at a wall) read as dry. 0 when dry at
+    //  the start, length when wet to the end.
+    scalar level
+    (
+        const point& start,
+        const vector& dir,
+        const scalar length,
+        const scalar ds,
+        const vector& across = Zero,
+        const scalar width = 0
+    ) const;
 
     //- Kernel-interpolated fluid pressure at x (0 with no fluid near)
     scalar pressure(const point& x, const interpolationType type) const;

@@ -42,5 +42,4 @@ void Foam::sphTimeIntegrations::predictorCorrector::advance
             P.U[i] = U0_[i] + dt*R.dUdt[i];
         }
     }
-    clampWallDensity(P);
 }

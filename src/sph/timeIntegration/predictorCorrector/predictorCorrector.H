@@ -43,9 +43,9 @@ public:
 
     TypeName("predictorCorrector");
 
-    predictorCorrector(const dictionary& dict, const scalar rhoRef)
+    predictorCorrector(const dictionary& dict)
     :
-        sphTimeIntegration(dict, rhoRef)
+        sphTimeIntegration(dict)
     {}
 
     virtual void advance

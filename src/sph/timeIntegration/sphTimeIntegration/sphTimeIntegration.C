@@ -14,20 +14,13 @@ namespace Foam
 }
 
 
-Foam::sphTimeIntegration::sphTimeIntegration
-(
-    const dictionary&,
-    const scalar rhoRef
-)
-:
-    rhoWallMin_(rhoRef)
+Foam::sphTimeIntegration::sphTimeIntegration(const dictionary&)
 {}
 
 
 Foam::autoPtr<Foam::sphTimeIntegration> Foam::sphTimeIntegration::New
 (
-    const dictionary& dict,
-    const scalar rhoRef
+    const dictionary& dict
 )
 {
     const word type(dict.getOrDefault<word>("timeIntegration", "symplectic"));
@@ -44,7 +37,7 @@ Foam::autoPtr<Foam::sphTimeIntegration> Foam::sphTimeIntegration::New
             << exit(FatalIOError);
     }
 
-    return cstrIter()(dict, rhoRef);
+    return cstrIter()(dict);
 }
 
 
@@ -53,20 +46,6 @@ void Foam::sphTimeIntegration::saveState(const sphParticles& P)
     x0_ = P.x;
     U0_ = P.U;
     rho0_ = P.rho;
-}
-
-
-void Foam::sphTimeIntegration::clampWallDensity(sphParticles& P) const
-{
-    const label n = P.size();
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
-    {
-        if (P.kind[i] != sphParticles::FLUID && P.rho[i] < rhoWallMin_)
-        {
-            P.rho[i] = rhoWallMin_;
-        }
-    }
 }
 
 
@@ -91,5 +70,4 @@ void Foam::sphTimeIntegration::halfStep
             P.U[i] += hdt*R.dUdt[i];
         }
     }
-    clampWallDensity(P);
 }

@@ -17,10 +17,12 @@ Description
     nests the viscous limit inside the force limit; they are separate
     limits in the sources.)
 
-    Fluid particles are integrated; wall particles only evolve their
-    density (dynamic boundaries). The integrators never move walls: the
-    rates are evaluated through a callback given the stage time, which
-    places moving walls (wallMotion) there first.
+    Fluid particles are integrated in x, u and rho; wall particles in rho
+    only, by whatever rate the wall model gives them (zero for Adami). The
+    integrators never move walls nor constrain their state: the rates are
+    evaluated through a callback given the stage time, in which the cloud
+    lets the wall model constrain the walls (wallBoundary) and places
+    moving walls (wallMotion) first.
 
 Usage
     \verbatim
@@ -67,12 +69,7 @@ protected:
     vectorField U0_;
     scalarField rho0_;
 
-    //- Wall densities are kept at or above this (no suction at walls)
-    scalar rhoWallMin_;
-
     void saveState(const sphParticles& P);
-
-    void clampWallDensity(sphParticles& P) const;
 
     //- Save the start-of-step state, then advance x, u and rho by dt/2
     //  with the rates R (the predictor both schemes share)
@@ -87,11 +84,11 @@ public:
         autoPtr,
         sphTimeIntegration,
         dictionary,
-        (const dictionary& dict, const scalar rhoRef),
-        (dict, rhoRef)
+        (const dictionary& dict),
+        (dict)
     );
 
-    sphTimeIntegration(const dictionary& dict, const scalar rhoRef);
+    sphTimeIntegration(const dictionary& dict);
 
     //- Bytes per particle of the start-of-step copy (x0_, U0_, rho0_)
     static constexpr label bytesPerParticle()
@@ -99,11 +96,7 @@ public:
         return sizeof(point) + sizeof(vector) + sizeof(scalar);
     }
 
-    static autoPtr<sphTimeIntegration> New
-    (
-        const dictionary& dict,
-        const scalar rhoRef
-    );
+    static autoPtr<sphTimeIntegration> New(const dictionary& dict);
 
     virtual ~sphTimeIntegration() = default;
 

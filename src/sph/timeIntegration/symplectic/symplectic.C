@@ -43,5 +43,4 @@ void Foam::sphTimeIntegrations::symplectic::advance
             P.x[i] += hdt*(P.U[i] + R.xsph[i]);
         }
     }
-    clampWallDensity(P);
 }

@@ -45,9 +45,9 @@ public:
 
     TypeName("symplectic");
 
-    symplectic(const dictionary& dict, const scalar rhoRef)
+    symplectic(const dictionary& dict)
     :
-        sphTimeIntegration(dict, rhoRef)
+        sphTimeIntegration(dict)
     {}
 
     virtual void advance

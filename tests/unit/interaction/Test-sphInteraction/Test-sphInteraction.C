@@ -110,7 +110,8 @@ sphParticles scene()
 }
 
 
-// kernel, viscosity, XSPH|none, wallForce, densityDiffusion of a table key
+// formulation, kernel, viscosity, XSPH|none, wallForce, densityDiffusion
+// of a table key
 wordList parts(const word& key)
 {
     return sphInteraction::parts(key);
@@ -120,14 +121,15 @@ wordList parts(const word& key)
 dictionary caseDict(const wordList& w)
 {
     dictionary d;
-    d.add("kernel", w[0]);
-    d.add("viscosity", w[1]);
+    d.add("formulation", w[0]);
+    d.add("kernel", w[1]);
+    d.add("viscosity", w[2]);
     dictionary lam; lam.add("nu", 1e-3); d.add("laminarCoeffs", lam);
     dictionary art; art.add("alpha", 0.1); d.add("artificialCoeffs", art);
-    dictionary xs; xs.add("epsilon", w[2] == "XSPH" ? 0.3 : 0); d.add("XSPH", xs);
-    d.add("wallForce", w[3]);
+    dictionary xs; xs.add("epsilon", w[3] == "XSPH" ? 0.3 : 0); d.add("XSPH", xs);
+    d.add("wallForce", w[4]);
     dictionary lj; lj.add("p1", 12); lj.add("p2", 6); d.add("LennardJonesCoeffs", lj);
-    d.add("densityDiffusion", w[4]);
+    d.add("densityDiffusion", w[5]);
     dictionary dd; dd.add("delta", 0.1); d.add("deltaSPHCoeffs", dd);
     return d;
 }
@@ -155,7 +157,8 @@ sphRates evaluate(const sphInteraction& I, const sphParticles& P)
     search.build(P.x);
     sphRates R;
     R.setSize(P.size());
-    I.rates(P, search, g, R);
+    // Dynamic walls: they evolve a density and show their own velocity
+    I.rates(P, search, g, P.U, true, R);
     return R;
 }
 
@@ -277,7 +280,7 @@ int main(int argc, char* argv[])
         const wordList w(parts(key));
         const sphParameters params(parameters());
         const dictionary dict(caseDict(w));
-        autoPtr<sphInteraction> I(sphInteraction::New(dict, params, w[0], true));
+        autoPtr<sphInteraction> I(sphInteraction::New(dict, params, w[1], true));
 
         const List<FixedList<scalar, 7>> c(columns(evaluate(*I, P)));
         all[ki] = c;

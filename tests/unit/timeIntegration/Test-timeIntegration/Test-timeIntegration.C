@@ -60,7 +60,7 @@ namespace
         dict.add("timeIntegration", scheme);
         autoPtr<sphTimeIntegration> integrator
         (
-            sphTimeIntegration::New(dict, rhoStart)
+            sphTimeIntegration::New(dict)
         );
         sphParticles P(start());
         const sphParticles P0(start());

@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "sphMeshInterpolation.H"
+#include "sphSampling.H"
 #include "emptyDirection.H"
 #include "sphCheck.H"
 #include "boundBox.H"
@@ -163,8 +164,7 @@ void Foam::sphMeshInterpolation::update
             }
         );
 
-        const scalar inside = wallCorrection_ ? max(1 - Sw, 0.1) : 1;
-        alpha_[i] = min(max(S/inside, 0), 1);
+        alpha_[i] = sphSampling::wallCorrected(S, wallCorrection_ ? Sw : 0);
 
         bool fallback = false;
         coefficients(S, m, Q, c0_[i], c_[i], fallback);

@@ -1,0 +1,125 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+\*---------------------------------------------------------------------------*/
+
+template
+<
+    class Kernel, class Viscosity, class Xsph, class WallForce,
+    class DensityDiffusion
+>
+void Foam::Riemann
+<
+    Kernel, Viscosity, Xsph, WallForce, DensityDiffusion
+>::rates
+(
+    const sphParticles& P,
+    const linkedCellList& search,
+    const vector& g,
+    const UList<vector>& Uwall,
+    const bool wallDensity,
+    sphRates& R
+) const
+{
+    const label n = P.size();
+    const UList<point>& x = P.x;
+    const UList<vector>& U = P.U;
+    const UList<scalar>& rho = P.rho;
+    const UList<scalar>& p = P.p;
+    const UList<scalar>& m = P.m;
+    const UList<label>& kind = P.kind;
+
+    const scalar eps = xsph_.epsilon();
+    const scalar invZ = 1/impedance_;
+    const scalar betaSlope = limiter_/c0_;
+    const vector rho0g = rho0_*g;
+
+    #pragma omp parallel for schedule(dynamic, 256)
+    for (label a = 0; a < n; ++a)
+    {
+        const vector& ua = U[a];
+        scalar drho = 0;
+
+        if (kind[a] != sphParticles::FLUID)
+        {
+            if (wallDensity)
+            {
+                search.forEachNeighbour
+                (
+                    a, x,
+                    [&](const label b, const vector& rab, const scalar r2)
+                    {
+                        if (kind[b] == sphParticles::FLUID)
+                        {
+                            const scalar F = kernel_.gradFactor(Foam::sqrt(r2));
+                            drho += m[b]*((ua - U[b]) & rab)*F;
+                        }
+                    }
+                );
+            }
+            R.drhodt[a] = drho;
+            R.dUdt[a] = Zero;
+            continue;
+        }
+
+        const scalar rhoA = rho[a];
+        const scalar pA = p[a];
+        vector acc = Zero;
+        vector dx = Zero;
+
+        search.forEachNeighbour
+        (
+            a, x,
+            [&](const label b, const vector& rab, const scalar r2)
+            {
+                const bool fluidB = kind[b] == sphParticles::FLUID;
+                const scalar r = Foam::sqrt(r2);
+                const scalar F = kernel_.gradFactor(r);
+                const vector uab = ua - U[b];
+                const scalar mb = m[b];
+                const scalar rhoB = rho[b];
+                const scalar pB = p[b];
+
+                // U_L - U_R along e = -rab/r: positive when approaching
+                const scalar uJump = -(uab & rab)/r;
+                const scalar beta = min(betaSlope*max(uJump, scalar(0)), scalar(1));
+                const scalar pStar = 0.5*(pA + pB + beta*impedance_*uJump);
+
+                acc -= (2*mb*pStar/(rhoA*rhoB)*F)*rab;
+                drho +=
+                    rhoA*(mb/rhoB)
+                   *((uab & rab) + r*(pA - pB - (rho0g & rab))*invZ)*F;
+
+                if constexpr (Viscosity::enabled)
+                {
+                    const vector uabV = fluidB ? uab : ua - Uwall[b];
+                    acc += viscosity_.accel(mb, rhoA, rhoB, rab, uabV, r2, F);
+                }
+                if (fluidB)
+                {
+                    if constexpr (DensityDiffusion::enabled)
+                    {
+                        drho += densityDiffusion_.term(mb, rhoA, rhoB, rab, F);
+                    }
+                    if constexpr (Xsph::enabled)
+                    {
+                        dx += xsph_.term(mb, rhoA, rhoB, uab, kernel_.W(r));
+                    }
+                }
+                else if constexpr (WallForce::enabled)
+                {
+                    acc += wallForce_.accel(rab, r2);
+                }
+            }
+        );
+
+        R.drhodt[a] = drho;
+        R.dUdt[a] = acc + g;
+        if constexpr (Xsph::enabled)
+        {
+            R.xsph[a] = eps*dx;
+        }
+    }
+}
