@@ -246,6 +246,7 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
 
     const bool haveWalls = particles_.count(sphParticles::FLUID) < particles_.size();
     boundary_ = wallBoundary::New(dict_, mesh_, params_, *kernel_);
+    densityReinit_ = densityReinitialisation::New(dict_, *kernel_);
     interaction_ = sphInteraction::New(dict_, params_, kernel_->type(), haveWalls);
     eos_->checkViscousBound(interaction_->nu(), params_.fluidHeight);
     integrator_ = sphTimeIntegration::New(dict_);
@@ -344,6 +345,12 @@ void Foam::sphCloud::evolve()
     ratesCurrent_ = false;
     ++nSteps_;
     ++stepIndex_;
+
+    if (densityReinit_->due(stepIndex_))
+    {
+        search_->build(particles_.x);
+        densityReinit_->correct(particles_, *search_);
+    }
 
     if (stepIndex_ % reorderInterval_ == 0)
     {

@@ -51,6 +51,7 @@ Usage
         walls/layers           | Wall layers, 1 to 10                             | no       | 4
         walls/motion           | Prescribed motion per patch (wallMotion)         | no       | none
         wallBoundary           | Wall model: dynamic or Adami (wallBoundary)      | no       | dynamic
+        densityReinitialisation| {type none or Shepard; interval N}               | no       | none
         fluid/source           | setFieldsDict, regions or alpha                  | no       | setFieldsDict
         reorderInterval        | Steps between sorts by cell, 1 to 100000         | no       | 20
         maxDensityVariation    | Divergence stop on abs(rho/rho0 - 1), 1e-3 to 10 | no       | 0.2
@@ -83,6 +84,7 @@ SourceFiles
 #include "equationOfState.H"
 #include "sphInteraction.H"
 #include "wallBoundary.H"
+#include "densityReinitialisation.H"
 #include "sphTimeIntegration.H"
 #include "wallMotion.H"
 
@@ -106,6 +108,7 @@ class sphCloud
     autoPtr<sphKernel> kernel_;
     autoPtr<equationOfState> eos_;
     autoPtr<wallBoundary> boundary_;
+    autoPtr<densityReinitialisation> densityReinit_;
     autoPtr<sphInteraction> interaction_;
     autoPtr<sphTimeIntegration> integrator_;
     autoPtr<linkedCellList> search_;

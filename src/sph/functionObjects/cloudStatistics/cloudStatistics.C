@@ -40,7 +40,8 @@ Foam::functionObjects::cloudStatistics::cloudStatistics
     maxOutsideRun_(0),
     maxNonFiniteRun_(0),
     nOutsideWrite_(0),
-    nNonFiniteWrite_(0)
+    nNonFiniteWrite_(0),
+    maxSpeedWrite_(0)
 {
     read(dict);
 }
@@ -138,6 +139,7 @@ bool Foam::functionObjects::cloudStatistics::execute()
     maxMassErrorRun_ = max(maxMassErrorRun_, mag(mass_/mass0_ - 1));
     nOutsideWrite_ = max(nOutsideWrite_, nOutside);
     nNonFiniteWrite_ = max(nNonFiniteWrite_, nNonFinite);
+    maxSpeedWrite_ = max(maxSpeedWrite_, cloudPtr->maxSpeed());
     return true;
 }
 
@@ -160,13 +162,14 @@ bool Foam::functionObjects::cloudStatistics::write()
     file_() << time_.value() << ','
         << cloud.particles().count(sphParticles::FLUID) << ','
         << mass_/mass0_ - 1 << ',' << maxDensityWrite_ << ','
-        << nOverLimitWrite_ << ',' << cloud.maxSpeed() << ','
+        << nOverLimitWrite_ << ',' << maxSpeedWrite_ << ','
         << nNonFiniteWrite_ << ',' << nOutside << endl;
 
     maxDensityWrite_ = 0;
     nOverLimitWrite_ = 0;
     nOutsideWrite_ = 0;
     nNonFiniteWrite_ = 0;
+    maxSpeedWrite_ = 0;
     return true;
 }
 

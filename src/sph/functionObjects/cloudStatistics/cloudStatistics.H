@@ -20,7 +20,8 @@ Description
                      number of fluid particles with |rho/rho0 - 1| >
                      densityLimit (default 0.03, the paper's bound): tells
                      a few particles at an impact from the bulk
-        maxSpeed     max |U| of the fluid at the write time
+        maxSpeed     max |U| of the fluid over the steps since the
+                     previous write (a still tank's spurious speed)
         nNonFinite   fluid particles with a non-finite x, U or rho
         nOutside     fluid particles outside the mesh: outside its bounding
                      box (every step) or in no cell (at write times).
@@ -93,6 +94,7 @@ class cloudStatistics
     label maxNonFiniteRun_;
     label nOutsideWrite_;
     label nNonFiniteWrite_;
+    scalar maxSpeedWrite_;
 
     //- Fluid mass, max density deviation, non-finite and outside-box counts
     void sweep

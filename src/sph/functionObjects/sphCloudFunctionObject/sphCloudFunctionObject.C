@@ -53,7 +53,8 @@ bool Foam::functionObjects::sphCloudFunctionObject::openCsv(const word& file)
 void Foam::functionObjects::sphCloudFunctionObject::writePointColumns
 (
     const word& prefix,
-    const pointField& points
+    const pointField& points,
+    const word& extra
 )
 {
     forAll(points, i)
@@ -64,6 +65,13 @@ void Foam::functionObjects::sphCloudFunctionObject::writePointColumns
     forAll(points, i)
     {
         file_() << ',' << prefix << '_' << i;
+    }
+    if (!extra.empty())
+    {
+        forAll(points, i)
+        {
+            file_() << ',' << prefix << '_' << i << '_' << extra;
+        }
     }
     file_() << nl;
 }

@@ -50,8 +50,14 @@ protected:
     bool openCsv(const word& file);
 
     //- Header of a column per point: "# <prefix>_i at <point>" lines,
-    //  then "t,<prefix>_0,<prefix>_1,..."
-    void writePointColumns(const word& prefix, const pointField& points);
+    //  then "t,<prefix>_0,<prefix>_1,...", then, with an extra name,
+    //  "<prefix>_0_<extra>,..."
+    void writePointColumns
+    (
+        const word& prefix,
+        const pointField& points,
+        const word& extra = word::null
+    );
 
 public:
 

@@ -104,10 +104,54 @@ bool Foam::functionObjects::wallPressureProbes::read(const dictionary& dict)
     interpolation_ = sphSampling::readInterpolation(dict);
     patchNames_ = dict.getOrDefault<wordList>("patches", wordList());
     offset_ = sphCheck::inRange<scalar>(dict, "offset", 0, 10, -1);
+    sensorDiameter_ = sphCheck::inRange<scalar>(dict, "sensorDiameter", 0, 10, 0);
     normals_.clear();
     return true;
 }
 
+
+
+Foam::List<Foam::vector> Foam::functionObjects::wallPressureProbes::facePoints
+(
+    const vector& n,
+    const scalar spacing
+) const
+{
+    // Offsets within the sensor's face, about dx/2 apart: along the
+    // in-plane tangent in 2D, over the disc in 3D
+    const scalar R = 0.5*sensorDiameter_;
+    if (R <= 0) return List<vector>(1, Zero);
+    const label nHalf = max(label(std::ceil(R/spacing)), 1);
+    const scalar step = R/nHalf;
+
+    const Vector<label>& solD = mesh_.solutionD();
+    DynamicList<vector> pts;
+    vector t1, t2;
+    label emptyDir = -1;
+    for (direction d = 0; d < 3; ++d) if (solD[d] < 0) emptyDir = d;
+    if (emptyDir >= 0)
+    {
+        vector e(Zero);
+        e[emptyDir] = 1;
+        t1 = normalised(n ^ e);
+        for (label i = -nHalf; i <= nHalf; ++i) pts.append((i*step)*t1);
+    }
+    else
+    {
+        const vector ref = mag(n.x()) < 0.9 ? vector(1, 0, 0) : vector(0, 1, 0);
+        t1 = normalised(n ^ ref);
+        t2 = n ^ t1;
+        for (label i = -nHalf; i <= nHalf; ++i)
+        {
+            for (label j = -nHalf; j <= nHalf; ++j)
+            {
+                const vector o = (i*step)*t1 + (j*step)*t2;
+                if (magSqr(o) <= R*R*(1 + 1e-9)) pts.append(o);
+            }
+        }
+    }
+    return List<vector>(std::move(pts));
+}
 
 
 bool Foam::functionObjects::wallPressureProbes::write()
@@ -128,20 +172,37 @@ bool Foam::functionObjects::wallPressureProbes::write()
                    [sphSampling::interpolationType(interpolation_)]
                 << " kernel interpolation of the fluid particles about "
                 << offset << " inside the wall" << nl;
-        writePointColumns("p", probes_);
+        if (sensorDiameter_ > 0)
+        {
+            file_() << "# p_i: mean over the sensor's face (diameter "
+                    << sensorDiameter_ << ", "
+                    << facePoints(normals_[0], 0.5*cloudPtr->parameters().dx).size()
+                    << " points); p_i_centre: at its centre" << nl;
+        }
+        writePointColumns("p", probes_, sensorDiameter_ > 0 ? "centre" : "");
     }
 
+    const scalar dx = cloudPtr->parameters().dx;
+    const auto type = sphSampling::interpolationType(interpolation_);
     file_() << time_.value();
+    scalarList centre(probes_.size(), Zero);
     forAll(probes_, i)
     {
         vector shift, aw;
         sampling.patchMotion(patchOf_[i], time_.value(), shift, aw);
-        file_() << ','
-            << sampling.wallPressure
-               (
-                   probes_[i] + shift, normals_[i], offset,
-                   sphSampling::interpolationType(interpolation_), aw
-               );
+        const point xc(probes_[i] + shift);
+        const List<vector> face(facePoints(normals_[i], 0.5*dx));
+        scalar sum = 0;
+        for (const vector& o : face)
+        {
+            sum += sampling.wallPressure(xc + o, normals_[i], offset, type, aw);
+        }
+        file_() << ',' << sum/face.size();
+        centre[i] = sampling.wallPressure(xc, normals_[i], offset, type, aw);
+    }
+    if (sensorDiameter_ > 0)
+    {
+        for (const scalar pc : centre) file_() << ',' << pc;
     }
     file_() << endl;
     return true;

@@ -17,9 +17,15 @@ Description
     A probe with no fluid particle within the support (a dry wall) reads
     0. A probe whose nearest face is on a moving patch moves with it.
 
+    A real sensor integrates the pressure over its face: with
+    `sensorDiameter` D each probe reads the mean over points dx/2 apart
+    across the face (along the wall's in-plane tangent in 2D, over the disc
+    in 3D), and the point value at the centre is written as well.
+
     Written to postProcessing/<name>/<startTime>/wallPressure.csv: columns
-    t, p_0, p_1, ... (Pa, gauge pressure of the equation of state), the probe
-    positions in the header comments.
+    t, p_0, p_1, ... (Pa, gauge pressure of the equation of state), then,
+    with a sensorDiameter, p_0_centre, ..., the probe positions in the
+    header comments.
 
 Usage
     In system/controlDict:
@@ -33,6 +39,7 @@ Usage
             interpolation   momentum;   // momentum | linear | shepard
             offset          2;          // in h, default the kernel radius
             patches         (slope);    // for the normals, default all walls
+            sensorDiameter  0.09;       // average over the face, default 0
             writeControl    runTime;
             writeInterval   0.005;
         }
@@ -48,6 +55,7 @@ Usage
         interpolation | momentum, linear or shepard           | no       | momentum
         offset        | Support centre inside the wall, in h  | no       | kernel radius
         patches       | Patches whose normals the probes take | no       | all walls
+        sensorDiameter| Diameter of each sensor's face (m)    | no       | 0 (a point)
     \endtable
 
 SourceFiles
@@ -74,12 +82,17 @@ class wallPressureProbes
     wordList patchNames_;
     label interpolation_;
     scalar offset_;
+    scalar sensorDiameter_;
 
     //- Outward normal and patch of the nearest wall face of each probe
     List<vector> normals_;
     labelList patchOf_;
 
     void findNormals();
+
+    //- Offsets of the points a probe averages over, about `spacing`
+    //  apart within the sensor's face (the centre alone without one)
+    List<vector> facePoints(const vector& n, const scalar spacing) const;
 
 public:
 

@@ -25,7 +25,10 @@ Description
     checks that it can fail: a pressure changed by one part in 10^6 must
     be detected in every combination, and any two combinations that differ
     in one model only must give different rates (so every term acts in the
-    scene).
+    scene). And the wall model's inputs act where they should: without
+    wall density evolution (Adami) the walls get no density rate and the
+    fluid the same rates; a wall velocity for the viscous term changes the
+    rates of the combinations with a viscosity and of no other.
 
     Test-sphInteraction DATA            compare (the suite)
     Test-sphInteraction DATA -write     write the references: only for a
@@ -149,7 +152,15 @@ sphParameters parameters()
 }
 
 
-sphRates evaluate(const sphInteraction& I, const sphParticles& P)
+// Dynamic walls by default: they evolve a density and show their own
+// velocity to the viscous term
+sphRates evaluate
+(
+    const sphInteraction& I,
+    const sphParticles& P,
+    const UList<vector>* Uwall = nullptr,
+    const bool wallDensity = true
+)
 {
     boundBox bb(P.x, false);
     bb.inflate(0.1);
@@ -157,8 +168,7 @@ sphRates evaluate(const sphInteraction& I, const sphParticles& P)
     search.build(P.x);
     sphRates R;
     R.setSize(P.size());
-    // Dynamic walls: they evolve a density and show their own velocity
-    I.rates(P, search, g, P.U, true, R);
+    I.rates(P, search, g, Uwall ? *Uwall : P.U, wallDensity, R);
     return R;
 }
 
@@ -319,6 +329,31 @@ int main(int argc, char* argv[])
                 << " detected (worst " << worstP << ')' << endl;
         }
         SPH_CHECK(badP > 0);
+
+        // Adami's walls: no wall density rate, the fluid's rates as with
+        // dynamic walls (the wall state is the wall model's)
+        const List<FixedList<scalar, 7>> cA(columns(evaluate(*I, P, nullptr, false)));
+        bool wallsIdle = true, fluidSame = true;
+        forAll(cA, i)
+        {
+            if (P.isFluid(i)) fluidSame = fluidSame && cA[i] == c[i];
+            else wallsIdle = wallsIdle && cA[i][3] == 0;
+        }
+        SPH_CHECK(wallsIdle && fluidSame);
+
+        // A wall velocity for the viscous term (the no-slip mirror) acts
+        // through the viscosity and nothing else
+        vectorField ghost(P.U);
+        forAll(ghost, i) if (!P.isFluid(i)) ghost[i] = vector(-0.3, 0.1, 0);
+        scalar worstG = 0;
+        const label badG =
+            compare(columns(evaluate(*I, P, &ghost)), ref, worstG);
+        if ((badG > 0) != (w[2] != "none"))
+        {
+            Info<< "    " << key << ": the wall velocity of the viscous"
+                << " term changes " << badG << " values" << endl;
+        }
+        SPH_CHECK((badG > 0) == (w[2] != "none"));
     }
 
     // Every model acts: combinations one model apart differ

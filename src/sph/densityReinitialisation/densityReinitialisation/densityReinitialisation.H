@@ -1,0 +1,99 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::densityReinitialisation
+
+Description
+    Run-time selectable periodic re-initialisation of the fluid density
+    from the particle positions, applied by the cloud after every
+    `interval` steps:
+
+      - none (default): the continuity equation alone;
+      - Shepard: the Shepard-filtered kernel sum (Colagrossi & Landrini
+        2003), rho_a = sum_b m_b W_ab / sum_b (m_b/rho_b) W_ab over all
+        particles within the support, a itself included.
+
+    The continuity equation drifts from the density the positions imply
+    (the packing a still tank settles into, impacts); the filter brings it
+    back and smooths pressure noise, at the cost of one kernel sum per
+    interval. A free-surface particle keeps its density: the Shepard
+    normalisation makes the truncated support harmless.
+
+Usage
+    \verbatim
+        densityReinitialisation
+        {
+            type        Shepard;    // none | Shepard
+            interval    30;         // steps, 1 to 10000
+        }
+    \endverbatim
+
+SourceFiles
+    densityReinitialisation.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef densityReinitialisation_H
+#define densityReinitialisation_H
+
+#include "runTimeSelectionTables.H"
+#include "sphParticles.H"
+#include "linkedCellList.H"
+#include "sphKernel.H"
+
+namespace Foam
+{
+
+class densityReinitialisation
+{
+protected:
+
+    label interval_;
+
+public:
+
+    TypeName("densityReinitialisation");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        densityReinitialisation,
+        dictionary,
+        (const dictionary& dict, const sphKernel& kernel),
+        (dict, kernel)
+    );
+
+    densityReinitialisation(const dictionary& dict);
+
+    //- The model of sub-dictionary densityReinitialisation (none when
+    //  absent)
+    static autoPtr<densityReinitialisation> New
+    (
+        const dictionary& dict,
+        const sphKernel& kernel
+    );
+
+    virtual ~densityReinitialisation() = default;
+
+    //- Whether step stepIndex re-initialises
+    bool due(const label stepIndex) const
+    {
+        return interval_ > 0 && stepIndex % interval_ == 0;
+    }
+
+    //- Re-initialise the fluid densities; search holds the current
+    //  positions
+    virtual void correct
+    (
+        sphParticles& P,
+        const linkedCellList& search
+    ) const = 0;
+};
+
+} // End namespace Foam
+
+#endif
