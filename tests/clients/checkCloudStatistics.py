@@ -3,11 +3,14 @@
 against the limits of a run that stayed physical; print the extremes.
 
     checkCloudStatistics.py FILE [--maxDensity 0.03] [--massTol 1e-12]
+                            [--maxOverLimit N]
 
 Fails (exit 1) on any non-finite particle, any fluid particle outside the
 mesh, a relative mass change above massTol (masses are constant and no
 particle is removed, so only round-off of the sum remains), or a density
-deviation |rho/rho0 - 1| above maxDensity at any step.
+deviation |rho/rho0 - 1| above maxDensity at any step, or (with
+--maxOverLimit) more than N fluid particles over cloudStatistics'
+densityLimit at any step: a few particles at an impact, not the bulk.
 """
 import argparse
 import csv
@@ -17,6 +20,7 @@ ap = argparse.ArgumentParser()
 ap.add_argument("file")
 ap.add_argument("--maxDensity", type=float, default=0.03)
 ap.add_argument("--massTol", type=float, default=1e-12)
+ap.add_argument("--maxOverLimit", type=float, default=None)
 args = ap.parse_args()
 
 with open(args.file) as f:
@@ -47,6 +51,8 @@ if ext["maxMassError"] > args.massTol:
     bad.append(f"mass error above {args.massTol}")
 if ext["maxDensity"] > args.maxDensity:
     bad.append(f"max |rho/rho0-1| above {args.maxDensity}")
+if args.maxOverLimit is not None and ext["maxOverLimit"] > args.maxOverLimit:
+    bad.append(f"more than {args.maxOverLimit:g} particles over the density limit")
 if bad:
     sys.exit("FAIL: " + "; ".join(bad))
 print("OK")

@@ -246,7 +246,7 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
 
     const bool haveWalls = particles_.count(sphParticles::FLUID) < particles_.size();
     boundary_ = wallBoundary::New(dict_, mesh_, params_, *kernel_);
-    densityReinit_ = densityReinitialisation::New(dict_, *kernel_);
+    densityReinit_ = densityReinitialisation::New(dict_, *kernel_, params_.rho0);
     interaction_ = sphInteraction::New(dict_, params_, kernel_->type(), haveWalls);
     eos_->checkViscousBound(interaction_->nu(), params_.fluidHeight);
     integrator_ = sphTimeIntegration::New(dict_);

@@ -21,7 +21,8 @@ namespace densityReinitialisations
 Foam::densityReinitialisations::Shepard::Shepard
 (
     const dictionary& dict,
-    const sphKernel& kernel
+    const sphKernel& kernel,
+    const scalar
 )
 :
     densityReinitialisation(dict),

@@ -45,7 +45,7 @@ public:
 
     TypeName("Shepard");
 
-    Shepard(const dictionary& dict, const sphKernel& kernel);
+    Shepard(const dictionary& dict, const sphKernel& kernel, const scalar);
 
     virtual void correct
     (

@@ -25,7 +25,8 @@ Foam::autoPtr<Foam::densityReinitialisation>
 Foam::densityReinitialisation::New
 (
     const dictionary& dict,
-    const sphKernel& kernel
+    const sphKernel& kernel,
+    const scalar rho0
 )
 {
     dictionary none;
@@ -48,5 +49,5 @@ Foam::densityReinitialisation::New
             << exit(FatalIOError);
     }
 
-    return cstrIter()(d, kernel);
+    return cstrIter()(d, kernel, rho0);
 }

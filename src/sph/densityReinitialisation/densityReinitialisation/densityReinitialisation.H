@@ -15,7 +15,10 @@ Description
       - none (default): the continuity equation alone;
       - Shepard: the Shepard-filtered kernel sum (Colagrossi & Landrini
         2003), rho_a = sum_b m_b W_ab / sum_b (m_b/rho_b) W_ab over all
-        particles within the support, a itself included.
+        particles within the support, a itself included: a smoothing of
+        the density the continuity equation carried;
+      - summation: the kernel sum of the masses, bounded below by rho0 at
+        the free surface: the density the particles' spacing implies.
 
     The continuity equation drifts from the density the positions imply
     (the packing a still tank settles into, impacts); the filter brings it
@@ -27,7 +30,7 @@ Usage
     \verbatim
         densityReinitialisation
         {
-            type        Shepard;    // none | Shepard
+            type        Shepard;    // none | Shepard | summation
             interval    30;         // steps, 1 to 10000
         }
     \endverbatim
@@ -63,8 +66,8 @@ public:
         autoPtr,
         densityReinitialisation,
         dictionary,
-        (const dictionary& dict, const sphKernel& kernel),
-        (dict, kernel)
+        (const dictionary& dict, const sphKernel& kernel, const scalar rho0),
+        (dict, kernel, rho0)
     );
 
     densityReinitialisation(const dictionary& dict);
@@ -74,7 +77,8 @@ public:
     static autoPtr<densityReinitialisation> New
     (
         const dictionary& dict,
-        const sphKernel& kernel
+        const sphKernel& kernel,
+        const scalar rho0
     );
 
     virtual ~densityReinitialisation() = default;

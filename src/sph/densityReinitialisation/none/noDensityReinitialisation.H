@@ -34,7 +34,7 @@ public:
 
     TypeName("none");
 
-    none(const dictionary& dict, const sphKernel&)
+    none(const dictionary&, const sphKernel&, const scalar)
     :
         densityReinitialisation(dictionary())
     {

@@ -17,10 +17,11 @@ Description
         H/2a = (top - floor)/(2a)
 
     Particles (kernel-sum gauges, sphSampling::level): front = where the
-    wall-corrected water fraction, averaged over a band of `band` particle
-    spacings above the floor, first falls through 1/2 going from the wall
-    (the water layer thins below band/2: one dx by default); top = the same
-    up the wall, averaged over `band` from the wall into the tank. Sampled
+    wall-corrected water fraction, the largest over a band of `band`
+    particle spacings above the floor, first falls through 1/2 going from
+    the wall (where no continuous row of particles is left: a lone particle
+    reads about 0.4); top = the same up the wall, over `band` from the wall
+    into the tank, so that water held off the wall by a gap counts. Sampled
     every dx/4 and interpolated: sub-particle resolution. The columns
     Z_a_highest, H_2a_highest give the older gauge: the furthest fluid
     particle within `band` of the floor, the highest within `band` of the

@@ -12,7 +12,9 @@ Description
     from the fluid particles about the point `offset` h inside along the
     normal of the nearest wall face (sphSampling::wallPressure: by default
     `momentum`, each particle's pressure carried to the wall by the normal
-    momentum balance; or `linear`, `shepard`). The offset defaults to the
+    momentum balance; or `linear`, `shepard`; or `wallParticles`: the wall
+    particles' own pressures about the point, which with Adami walls are
+    the pressure the fluid feels). The offset defaults to the
     kernel radius.
     A probe with no fluid particle within the support (a dry wall) reads
     0. A probe whose nearest face is on a moving patch moves with it.
@@ -36,7 +38,7 @@ Usage
             libs            (sph);
             cloud           sphCloud;
             probes          ((0.5 0.05 0) (0.52 0.1 0));
-            interpolation   momentum;   // momentum | linear | shepard
+            interpolation   momentum;   // momentum | linear | shepard | wallParticles
             offset          2;          // in h, default the kernel radius
             patches         (slope);    // for the normals, default all walls
             sensorDiameter  0.09;       // average over the face, default 0
@@ -52,7 +54,7 @@ Usage
         libs          | Library: (sph)                        | yes      |
         cloud         | Name of the sphCloud                  | no       | sphCloud
         probes        | Points on the walls                   | yes      |
-        interpolation | momentum, linear or shepard           | no       | momentum
+        interpolation | momentum, linear, shepard or wallParticles | no | momentum
         offset        | Support centre inside the wall, in h  | no       | kernel radius
         patches       | Patches whose normals the probes take | no       | all walls
         sensorDiameter| Diameter of each sensor's face (m)    | no       | 0 (a point)

@@ -18,7 +18,9 @@ Description
     the same way). For a lattice of spacing dx that lies dx/2 above the top
     particles: where the fluid's own volume ends. Spray above the first
     crossing does not count; a gauge on a wall reads the same as one in the
-    open. A gauge dry at its base reads the base's height.
+    open. A gauge dry at its base is read from its first wet sample up (a
+    layer held off the bed by the dynamic walls' stand-off); one dry all
+    the way reads the base's height.
 
     Written to postProcessing/<name>/<startTime>/waveGauges.csv: columns
     t, then the elevation above `datum` of each gauge (eta_0, eta_1, ...),

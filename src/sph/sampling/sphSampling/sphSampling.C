@@ -15,6 +15,7 @@ Foam::sphSampling::interpolationNames
     { interpolationType::MOMENTUM, "momentum" },
     { interpolationType::SHEPARD, "shepard" },
     { interpolationType::LINEAR, "linear" },
+    { interpolationType::WALL, "wallParticles" },
 });
 
 
@@ -139,26 +140,37 @@ Foam::scalar Foam::sphSampling::level
     const scalar width
 ) const
 {
-    // Mean over nBand points spread evenly across the band
+    // The wettest of nBand points spread evenly across the band: a layer
+    // held off the line by a gap (the dynamic walls' stand-off) still
+    // counts, a layer thinner than about one particle row does not
     const label nBand = width > 0 ? max(label(width/ds + 0.5), 1) : 1;
     auto wet = [&](const point& x)
     {
         if (width <= 0) return wetFraction(x);
-        scalar sum = 0;
+        scalar most = 0;
         for (label j = 0; j < nBand; ++j)
         {
-            sum += wetFraction(x + ((j + 0.5)*width/nBand)*across);
+            most = max(most, wetFraction(x + ((j + 0.5)*width/nBand)*across));
         }
-        return sum/nBand;
+        return most;
     };
 
+    // From the first wet sample (a layer held off the bed by the wall
+    // model's stand-off starts above the line's start) to the first fall
+    // through 1/2 after it
+    const label n = max(label(length/ds), 1);
     scalar below = wet(start);
+    label k = 1;
+    while (below < 0.5 && k <= n)
+    {
+        below = wet(start + min(k*ds, length)*dir);
+        ++k;
+    }
     if (below < 0.5)
     {
         return 0;
     }
-    const label n = max(label(length/ds), 1);
-    for (label k = 1; k <= n; ++k)
+    for (; k <= n; ++k)
     {
         const scalar s = min(k*ds, length);
         const scalar phi = wet(start + s*dir);
@@ -243,6 +255,10 @@ Foam::scalar Foam::sphSampling::wallPressure
     const vector& aw
 ) const
 {
+    if (type == WALL)
+    {
+        return wallParticlePressure(xw, aw);
+    }
     const point xs = onPlane(xw - offset*n);
     if (type != MOMENTUM)
     {
@@ -268,4 +284,38 @@ Foam::scalar Foam::sphSampling::wallPressure
         }
     );
     return sw > 0 ? swp/sw : 0;
+}
+
+
+Foam::scalar Foam::sphSampling::wallParticlePressure
+(
+    const point& xw0,
+    const vector& aw
+) const
+{
+    // The wall particles' own pressures (Adami: extrapolated from the
+    // fluid), each carried to the wall point through the wall model's
+    // hydrostatic balance, Shepard-averaged over a support centred on it
+    const point xw(onPlane(xw0));
+    const sphParticles& P = cloud_.particles();
+    const sphKernel& W = cloud_.kernel();
+    const vector ga = cloud_.parameters().g - aw;
+    scalar sw = 0, swp = 0;
+    bool wet = false;
+    search_.forEachNear
+    (
+        xw, P.x,
+        [&](const label b, const vector&, const scalar r2)
+        {
+            if (P.kind[b] == sphParticles::FLUID)
+            {
+                wet = true;
+                return;
+            }
+            const scalar w = W.W(Foam::sqrt(r2));
+            sw += w;
+            swp += w*(P.p[b] + P.rho[b]*(ga & (xw - P.x[b])));
+        }
+    );
+    return wet && sw > 0 ? swp/sw : 0;
 }

@@ -43,6 +43,10 @@ Description
                   near-wall layer through the fitted gradient)
         shepard:  the average about xs, no correction (reads low by
                   rho g times the vertical part of the offset at rest)
+        wallParticles: the wall particles' own pressures about xw (the
+                  pressure the wall model makes the fluid feel: Adami's
+                  extrapolation), each carried to xw through
+                  rho_b (g - a_w).(xw - x_b); no offset
 
     The fit falls back to Shepard where too few particles span the
     support (the moment matrix's eigenvalues more than 10^3 apart, as
@@ -76,7 +80,7 @@ class sphSampling
 
 public:
 
-    enum interpolationType { MOMENTUM, SHEPARD, LINEAR };
+    enum interpolationType { MOMENTUM, SHEPARD, LINEAR, WALL };
 
     static const Enum<interpolationType> interpolationNames;
 
@@ -84,6 +88,12 @@ public:
 
     //- Interpolation type from keyword 'interpolation' (default momentum)
     static interpolationType readInterpolation(const dictionary& dict);
+
+    //- The wall particles' pressure at a wall point: their own
+    //  pressures (set by the wall model), each carried to the point by
+    //  p_b + rho_b (g - a_w).(x_w - x_b), Shepard-averaged over the
+    //  support centred on it; 0 with no fluid in the support (dry)
+    scalar wallParticlePressure(const point& xw, const vector& aw) const;
 
     //- Centre of the wall-pressure support inside the wall: offsetInH
     //  smoothing lengths, or the kernel radius when negative
@@ -115,14 +125,16 @@ public:
     }
 
     //- Free-surface level along a line: the distance from start along
-    //  the unit vector dir at which the wet fraction, averaged across a
+    //  the unit vector dir at which the wet fraction, the largest across a
     //  band of the given width along `across` (0: the line itself), first
     //  falls through 1/2; sampled every ds up to length and interpolated
     //  linearly between samples. A kernel-sum gauge with sub-particle
     //  resolution, as DualSPHysics' GaugeSwl, but wall-corrected so that
-    //  it may sit on a wall; the band makes a layer thinner than half its
-    //  width (a surge's toe, a gap at a wall) read as dry. 0 when dry at
-    //  the start, length when wet to the end.
+    //  it may sit on a wall; the band lets water held off the line by a
+    //  gap (dynamic walls' stand-off) count. A line that
+    //  starts dry (a layer held off the bed by dynamic walls' stand-off)
+    //  is walked to its first wet sample first. 0 when never wet, length
+    //  when wet to the end.
     scalar level
     (
         const point& start,
