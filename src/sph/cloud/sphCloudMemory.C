@@ -75,7 +75,7 @@ Foam::label Foam::sphCloud::bytesPerParticle()
         + sphRates::bytesPerParticle()
         + sphTimeIntegration::bytesPerParticle()
         + wallBoundary::bytesPerParticle()
-        + sizeof(scalar)        // densityReinitialisation's filtered copy
+        + densityReinitialisation::bytesPerParticle()
         + linkedCellList::bytesPerParticle();
 }
 

@@ -39,31 +39,25 @@ void Foam::densityReinitialisations::Shepard::correct
     const linkedCellList& search
 ) const
 {
-    const label n = P.size();
-    rhoNew_.setSize(n);
     const scalar W0 = kernel_.W(0);
-
-    #pragma omp parallel for schedule(dynamic, 256)
-    for (label a = 0; a < n; ++a)
-    {
-        if (P.kind[a] != sphParticles::FLUID)
+    replaceFluidDensities
+    (
+        P,
+        [&](const label a)
         {
-            rhoNew_[a] = P.rho[a];
-            continue;
+            scalar mW = P.m[a]*W0;
+            scalar VW = P.m[a]/P.rho[a]*W0;
+            search.forEachNeighbour
+            (
+                a, P.x,
+                [&](const label b, const vector&, const scalar r2)
+                {
+                    const scalar W = kernel_.W(Foam::sqrt(r2));
+                    mW += P.m[b]*W;
+                    VW += P.m[b]/P.rho[b]*W;
+                }
+            );
+            return mW/VW;
         }
-        scalar mW = P.m[a]*W0;
-        scalar VW = P.m[a]/P.rho[a]*W0;
-        search.forEachNeighbour
-        (
-            a, P.x,
-            [&](const label b, const vector&, const scalar r2)
-            {
-                const scalar W = kernel_.W(Foam::sqrt(r2));
-                mW += P.m[b]*W;
-                VW += P.m[b]/P.rho[b]*W;
-            }
-        );
-        rhoNew_[a] = mW/VW;
-    }
-    P.rho = rhoNew_;
+    );
 }

@@ -38,9 +38,6 @@ class Shepard
 {
     const sphKernel& kernel_;
 
-    //- The filtered densities (all computed before any is replaced)
-    mutable scalarField rhoNew_;
-
 public:
 
     TypeName("Shepard");

@@ -47,6 +47,7 @@ SourceFiles
 #include "sphParticles.H"
 #include "linkedCellList.H"
 #include "sphKernel.H"
+#include "scalarField.H"
 
 namespace Foam
 {
@@ -56,6 +57,29 @@ class densityReinitialisation
 protected:
 
     label interval_;
+
+    //- The new densities, all computed before any is replaced
+    mutable scalarField rhoNew_;
+
+    //- Replace each fluid particle's density by densityOf(a), computed
+    //  from the old densities of all particles; walls keep theirs
+    template<class DensityOf>
+    void replaceFluidDensities
+    (
+        sphParticles& P,
+        const DensityOf& densityOf
+    ) const
+    {
+        const label n = P.size();
+        rhoNew_.setSize(n);
+        #pragma omp parallel for schedule(dynamic, 256)
+        for (label a = 0; a < n; ++a)
+        {
+            rhoNew_[a] =
+                P.kind[a] == sphParticles::FLUID ? densityOf(a) : P.rho[a];
+        }
+        P.rho = rhoNew_;
+    }
 
 public:
 
@@ -82,6 +106,12 @@ public:
     );
 
     virtual ~densityReinitialisation() = default;
+
+    //- Bytes per particle of the new densities (the memory guard)
+    static constexpr label bytesPerParticle()
+    {
+        return sizeof(scalar);
+    }
 
     //- Whether step stepIndex re-initialises
     bool due(const label stepIndex) const

@@ -40,33 +40,27 @@ void Foam::densityReinitialisations::summation::correct
     const linkedCellList& search
 ) const
 {
-    const label n = P.size();
-    rhoNew_.setSize(n);
     const scalar W0 = kernel_.W(0);
     const scalar invRho0 = 1/rho0_;
-
-    #pragma omp parallel for schedule(dynamic, 256)
-    for (label a = 0; a < n; ++a)
-    {
-        if (P.kind[a] != sphParticles::FLUID)
+    replaceFluidDensities
+    (
+        P,
+        [&](const label a)
         {
-            rhoNew_[a] = P.rho[a];
-            continue;
+            scalar sum = P.m[a]*W0;
+            search.forEachNeighbour
+            (
+                a, P.x,
+                [&](const label b, const vector&, const scalar r2)
+                {
+                    const scalar mb =
+                        P.kind[b] == sphParticles::FLUID
+                      ? P.m[b]
+                      : P.rho[b]*P.m[b]*invRho0;
+                    sum += mb*kernel_.W(Foam::sqrt(r2));
+                }
+            );
+            return max(sum, rho0_);
         }
-        scalar sum = P.m[a]*W0;
-        search.forEachNeighbour
-        (
-            a, P.x,
-            [&](const label b, const vector&, const scalar r2)
-            {
-                const scalar mb =
-                    P.kind[b] == sphParticles::FLUID
-                  ? P.m[b]
-                  : P.rho[b]*P.m[b]*invRho0;
-                sum += mb*kernel_.W(Foam::sqrt(r2));
-            }
-        );
-        rhoNew_[a] = max(sum, rho0_);
-    }
-    P.rho = rhoNew_;
+    );
 }

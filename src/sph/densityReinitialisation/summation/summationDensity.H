@@ -44,8 +44,6 @@ class summation
     const sphKernel& kernel_;
     const scalar rho0_;
 
-    mutable scalarField rhoNew_;
-
 public:
 
     TypeName("summation");

@@ -54,7 +54,8 @@ void Foam::functionObjects::cloudStatistics::sweep
     scalar& maxDensity,
     label& nOverLimit,
     label& nNonFinite,
-    label& nOutside
+    label& nOutside,
+    scalar& maxSpeed
 ) const
 {
     const sphParticles& P = cloud.particles();
@@ -79,12 +80,14 @@ void Foam::functionObjects::cloudStatistics::sweep
     nNonFinite = survey.nNonFinite;
 
     nOutside = 0;
+    scalar u2 = 0;
     forAll(P.x, i)
     {
         if (P.kind[i] != sphParticles::FLUID || !sphCloudSurvey::finite(P, i))
         {
             continue;
         }
+        u2 = max(u2, magSqr(P.U[i]));
         const point& x = P.x[i];
 
         // Spray above an open top has not gone through a wall
@@ -93,6 +96,7 @@ void Foam::functionObjects::cloudStatistics::sweep
         if (skipUp && above) continue;
         if (!bb.contains(x)) ++nOutside;
     }
+    maxSpeed = Foam::sqrt(u2);
 }
 
 
@@ -127,9 +131,13 @@ bool Foam::functionObjects::cloudStatistics::execute()
     const sphCloud* cloudPtr = findCloud();
     if (!cloudPtr) return false;
 
-    scalar maxDensity;
+    scalar maxDensity, maxSpeed;
     label nOverLimit, nNonFinite, nOutside;
-    sweep(*cloudPtr, mass_, maxDensity, nOverLimit, nNonFinite, nOutside);
+    sweep
+    (
+        *cloudPtr, mass_, maxDensity, nOverLimit, nNonFinite, nOutside,
+        maxSpeed
+    );
     sweepIndex_ = time_.timeIndex();
     if (mass0_ < 0) mass0_ = mass_;
 
@@ -139,7 +147,7 @@ bool Foam::functionObjects::cloudStatistics::execute()
     maxMassErrorRun_ = max(maxMassErrorRun_, mag(mass_/mass0_ - 1));
     nOutsideWrite_ = max(nOutsideWrite_, nOutside);
     nNonFiniteWrite_ = max(nNonFiniteWrite_, nNonFinite);
-    maxSpeedWrite_ = max(maxSpeedWrite_, cloudPtr->maxSpeed());
+    maxSpeedWrite_ = max(maxSpeedWrite_, maxSpeed);
     return true;
 }
 

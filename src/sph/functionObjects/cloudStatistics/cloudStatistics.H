@@ -96,7 +96,8 @@ class cloudStatistics
     label nNonFiniteWrite_;
     scalar maxSpeedWrite_;
 
-    //- Fluid mass, max density deviation, non-finite and outside-box counts
+    //- Fluid mass, max density deviation, non-finite and outside-box
+    //  counts, max speed of the finite fluid particles
     void sweep
     (
         const sphCloud& cloud,
@@ -104,7 +105,8 @@ class cloudStatistics
         scalar& maxDensity,
         label& nOverLimit,
         label& nNonFinite,
-        label& nOutside
+        label& nOutside,
+        scalar& maxSpeed
     ) const;
 
     //- Fluid particles inside the bounding box but in no mesh cell

@@ -106,6 +106,7 @@ bool Foam::functionObjects::wallPressureProbes::read(const dictionary& dict)
     offset_ = sphCheck::inRange<scalar>(dict, "offset", 0, 10, -1);
     sensorDiameter_ = sphCheck::inRange<scalar>(dict, "sensorDiameter", 0, 10, 0);
     normals_.clear();
+    faces_.clear();
     return true;
 }
 
@@ -162,6 +163,11 @@ bool Foam::functionObjects::wallPressureProbes::write()
     if (normals_.empty())
     {
         findNormals();
+        faces_.setSize(probes_.size());
+        forAll(faces_, i)
+        {
+            faces_[i] = facePoints(normals_[i], 0.5*cloudPtr->parameters().dx);
+        }
     }
     const scalar offset = sampling.supportOffset(offset_);
 
@@ -176,13 +182,11 @@ bool Foam::functionObjects::wallPressureProbes::write()
         {
             file_() << "# p_i: mean over the sensor's face (diameter "
                     << sensorDiameter_ << ", "
-                    << facePoints(normals_[0], 0.5*cloudPtr->parameters().dx).size()
-                    << " points); p_i_centre: at its centre" << nl;
+                    << faces_[0].size() << " points); p_i_centre: at its centre" << nl;
         }
         writePointColumns("p", probes_, sensorDiameter_ > 0 ? "centre" : "");
     }
 
-    const scalar dx = cloudPtr->parameters().dx;
     const auto type = sphSampling::interpolationType(interpolation_);
     file_() << time_.value();
     scalarList centre(probes_.size(), Zero);
@@ -191,14 +195,15 @@ bool Foam::functionObjects::wallPressureProbes::write()
         vector shift, aw;
         sampling.patchMotion(patchOf_[i], time_.value(), shift, aw);
         const point xc(probes_[i] + shift);
-        const List<vector> face(facePoints(normals_[i], 0.5*dx));
         scalar sum = 0;
-        for (const vector& o : face)
+        for (const vector& o : faces_[i])
         {
-            sum += sampling.wallPressure(xc + o, normals_[i], offset, type, aw);
+            const scalar p =
+                sampling.wallPressure(xc + o, normals_[i], offset, type, aw);
+            sum += p;
+            if (magSqr(o) == 0) centre[i] = p;  // the face points include it
         }
-        file_() << ',' << sum/face.size();
-        centre[i] = sampling.wallPressure(xc, normals_[i], offset, type, aw);
+        file_() << ',' << sum/faces_[i].size();
     }
     if (sensorDiameter_ > 0)
     {

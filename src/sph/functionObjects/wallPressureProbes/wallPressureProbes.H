@@ -90,6 +90,10 @@ class wallPressureProbes
     List<vector> normals_;
     labelList patchOf_;
 
+    //- Offsets of each probe's face points (facePoints), the centre
+    //  among them
+    List<List<vector>> faces_;
+
     void findNormals();
 
     //- Offsets of the points a probe averages over, about `spacing`

@@ -39,31 +39,16 @@ void Foam::Riemann
     #pragma omp parallel for schedule(dynamic, 256)
     for (label a = 0; a < n; ++a)
     {
-        const vector& ua = U[a];
-        scalar drho = 0;
-
         if (kind[a] != sphParticles::FLUID)
         {
-            if (wallDensity)
-            {
-                search.forEachNeighbour
-                (
-                    a, x,
-                    [&](const label b, const vector& rab, const scalar r2)
-                    {
-                        if (kind[b] == sphParticles::FLUID)
-                        {
-                            const scalar F = kernel_.gradFactor(Foam::sqrt(r2));
-                            drho += m[b]*((ua - U[b]) & rab)*F;
-                        }
-                    }
-                );
-            }
-            R.drhodt[a] = drho;
+            R.drhodt[a] =
+                wallDensity ? wallDensityRate(a, P, search, kernel_) : 0;
             R.dUdt[a] = Zero;
             continue;
         }
 
+        const vector& ua = U[a];
+        scalar drho = 0;
         const scalar rhoA = rho[a];
         const scalar pA = p[a];
         vector acc = Zero;

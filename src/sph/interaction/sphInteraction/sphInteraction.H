@@ -46,12 +46,44 @@ SourceFiles
 #include "sphRates.H"
 #include "sphParameters.H"
 #include "linkedCellList.H"
+#include "kernelEvaluator.H"
 
 namespace Foam
 {
 
 class sphInteraction
 {
+protected:
+
+    //- drho/dt of wall particle a over its fluid neighbours (dynamic
+    //  walls, either formulation: wall-wall pairs of one rigid wall have
+    //  u_ab = 0)
+    template<class Kernel>
+    static scalar wallDensityRate
+    (
+        const label a,
+        const sphParticles& P,
+        const linkedCellList& search,
+        const kernelEvaluator<Kernel>& kernel
+    )
+    {
+        const vector& ua = P.U[a];
+        scalar drho = 0;
+        search.forEachNeighbour
+        (
+            a, P.x,
+            [&](const label b, const vector& rab, const scalar r2)
+            {
+                if (P.kind[b] == sphParticles::FLUID)
+                {
+                    const scalar F = kernel.gradFactor(Foam::sqrt(r2));
+                    drho += P.m[b]*((ua - P.U[b]) & rab)*F;
+                }
+            }
+        );
+        return drho;
+    }
+
 public:
 
     TypeName("sphInteraction");
