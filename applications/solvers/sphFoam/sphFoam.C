@@ -97,11 +97,17 @@ int main(int argc, char *argv[])
     }
 
     const scalar loopTime = wallClock.elapsedTime();
+    // A particle-step is one force evaluation of one particle: an
+    // integrator that evaluates twice per time step counts two
+    const scalar np = cloud.particles().size();
     Info<< nl << "End: " << cloud.nSteps() << " steps, "
         << runTime.elapsedCpuTime() << " s CPU, time loop " << loopTime
-        << " s wall, "
-        << scalar(cloud.nSteps())*cloud.particles().size()/max(loopTime, VSMALL)
-        << " particle-steps/s" << nl << endl;
+        << " s wall, " << cloud.nEvaluations() << " force evaluations, "
+        << cloud.nNeighbourBuilds() << " neighbour-list builds, "
+        << scalar(cloud.nEvaluations())*np/max(loopTime, VSMALL)
+        << " particle-steps/s, "
+        << scalar(cloud.nSteps())*np/max(loopTime, VSMALL)
+        << " particle-time-steps/s" << nl << endl;
 
     return 0;
 }

@@ -71,6 +71,8 @@ void Foam::sphCloud::readResolution()
       : 0;
     reorderInterval_ =
         sphCheck::inRange<label>(dict_, "reorderInterval", 1, 100000, 20);
+    neighbourSkin_ =
+        sphCheck::inRange<scalar>(dict_, "neighbourSkin", 0, 2, 0.3);
     maxDensityVariation_ =
         sphCheck::inRange<scalar>(dict_, "maxDensityVariation", 1e-3, 10, 0.2);
 
@@ -117,15 +119,16 @@ void Foam::sphCloud::generate()
 void Foam::sphCloud::evaluate(const scalar t)
 {
     eos_->pressure(particles_.rho, particles_.p);
-    search_->build(particles_.x);
-    boundary_->correct(particles_, *search_, *eos_, motion_.get(), t);
+    neighbours_->update(particles_);
+    boundary_->correct(particles_, *neighbours_, *eos_, motion_.get(), t);
     interaction_->rates
     (
-        particles_, *search_, g_,
+        particles_, *neighbours_, g_,
         boundary_->velocity(particles_), boundary_->evolvesWallDensity(),
         rates_
     );
     ratesCurrent_ = true;
+    ++nEvaluations_;
 }
 
 
@@ -133,6 +136,7 @@ void Foam::sphCloud::reorder()
 {
     search_->build(particles_.x);
     particles_.reorder(search_->cellOrder());
+    neighbours_->invalidate();
     ratesCurrent_ = false;
 }
 
@@ -182,6 +186,7 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     wallLayers_(0),
     reorderInterval_(20),
     nSteps_(0),
+    nEvaluations_(0),
     stepIndex_(0)
 {
     readResolution();
@@ -258,6 +263,14 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     search_.reset
     (
         new linkedCellList(bb, interaction_->radius(), mesh.solutionD())
+    );
+    neighbours_.reset
+    (
+        new neighbourList
+        (
+            bb, interaction_->radius(), neighbourSkin_*params_.h,
+            mesh.solutionD()
+        )
     );
     rates_.setSize(particles_.size());
 

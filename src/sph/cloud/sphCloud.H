@@ -36,6 +36,7 @@ Usage
                                             // + motion { <patch> {...} } (wallMotion)
         fluid            { source setFieldsDict; }
         reorderInterval  20;                // steps between sorts by cell
+        neighbourSkin    0.3;               // Verlet skin, times h
         maxParticles     2000000;           // optional: refuse larger cases
         maxDensityVariation 0.2;            // divergence stop, |rho/rho0-1|
     \endverbatim
@@ -54,6 +55,7 @@ Usage
         densityReinitialisation| {type none or Shepard; interval N}               | no       | none
         fluid/source           | setFieldsDict, regions or alpha                  | no       | setFieldsDict
         reorderInterval        | Steps between sorts by cell, 1 to 100000         | no       | 20
+        neighbourSkin          | Skin of the neighbour lists / h, 0 to 2          | no       | 0.3
         maxDensityVariation    | Divergence stop on abs(rho/rho0 - 1), 1e-3 to 10 | no       | 0.2
         maxParticles           | Refuse a case estimated larger                   | no       | none
         timeStep/acousticCoeff | Ca of the acoustic limit, 1e-3 to 1              | no       | 0.25
@@ -112,14 +114,17 @@ class sphCloud
     autoPtr<sphInteraction> interaction_;
     autoPtr<sphTimeIntegration> integrator_;
     autoPtr<linkedCellList> search_;
+    autoPtr<neighbourList> neighbours_;
     autoPtr<vtpSeriesWriter> vtp_;
     autoPtr<wallMotion> motion_;
 
     vector g_;
     label wallLayers_;
     label reorderInterval_;
+    scalar neighbourSkin_;
     //- Steps of this run
     label nSteps_;
+    label nEvaluations_;
     //- Steps since the particles were generated (kept across restarts)
     label stepIndex_;
     scalar acousticCoeff_;
@@ -184,6 +189,12 @@ public:
         //- Prescribed wall motion, null when every wall is fixed
         const wallMotion* motion() const { return motion_.get(); }
         label nSteps() const { return nSteps_; }
+
+        //- Force evaluations (every particle's rates) since the start
+        label nEvaluations() const { return nEvaluations_; }
+
+        //- Neighbour-list builds since the start
+        label nNeighbourBuilds() const { return neighbours_->nBuilds(); }
 
     // Evolution
 

@@ -36,29 +36,7 @@ Foam::linkedCellList::linkedCellList
 
 void Foam::linkedCellList::build(const UList<point>& x)
 {
-    const label nP = x.size();
-    const label nC = size();
-    cellOf_.setSize(nP);
-    order_.setSize(nP);
-
-    cellStart_ = 0;
-    for (label i = 0; i < nP; ++i)
-    {
-        const label c = cellLabel(cellIndex(x[i]));
-        cellOf_[i] = c;
-        ++cellStart_[c + 1];
-    }
-    for (label c = 0; c < nC; ++c)
-    {
-        cellStart_[c + 1] += cellStart_[c];
-    }
-
-    // Stable fill, keeps particles in their current order within a cell
-    labelList next(SubList<label>(cellStart_, nC));
-    for (label i = 0; i < nP; ++i)
-    {
-        order_[next[cellOf_[i]]++] = i;
-    }
+    build(x, [](const label) { return true; });
 }
 
 

@@ -103,6 +103,11 @@ public:
     //- Sort particles into cells
     void build(const UList<point>& x);
 
+    //- Build from the particles for which include(i) is true only; the
+    //  others are in no cell (cellOrder() then lists the included ones)
+    template<class Include>
+    void build(const UList<point>& x, Include&& include);
+
     //- Particle indices in cell order (a permutation)
     const labelList& cellOrder() const { return order_; }
 
@@ -130,6 +135,46 @@ public:
         const scalar radius
     );
 };
+
+
+template<class Include>
+void Foam::linkedCellList::build(const UList<point>& x, Include&& include)
+{
+    const label nP = x.size();
+    const label nC = size();
+    cellOf_.setSize(nP);
+
+    cellStart_ = 0;
+    label nIn = 0;
+    for (label i = 0; i < nP; ++i)
+    {
+        if (include(i))
+        {
+            const label c = cellLabel(cellIndex(x[i]));
+            cellOf_[i] = c;
+            ++cellStart_[c + 1];
+            ++nIn;
+        }
+        else
+        {
+            cellOf_[i] = -1;
+        }
+    }
+    for (label c = 0; c < nC; ++c)
+    {
+        cellStart_[c + 1] += cellStart_[c];
+    }
+
+    order_.setSize(nIn);
+    labelList next(SubList<label>(cellStart_, nC));
+    for (label i = 0; i < nP; ++i)
+    {
+        if (cellOf_[i] >= 0)
+        {
+            order_[next[cellOf_[i]]++] = i;
+        }
+    }
+}
 
 
 template<class Func>

@@ -55,7 +55,7 @@ Foam::sphWallBoundaries::Adami::Adami
 void Foam::sphWallBoundaries::Adami::correct
 (
     sphParticles& P,
-    const linkedCellList& search,
+    const neighbourList& nbrs,
     const equationOfState& eos,
     const wallMotion* motion,
     const scalar t
@@ -88,19 +88,16 @@ void Foam::sphWallBoundaries::Adami::correct
 
         scalar sumW = 0, sumPW = 0;
         vector sumRhoRW = Zero, sumUW = Zero;
-        search.forEachNeighbour
+        nbrs.forEachFluidNeighbour
         (
             w, x,
             [&](const label f, const vector& rwf, const scalar r2)
             {
-                if (kind[f] == sphParticles::FLUID)
-                {
-                    const scalar W = kernel_.W(Foam::sqrt(r2));
-                    sumW += W;
-                    sumPW += p[f]*W;
-                    sumRhoRW += (rho[f]*W)*rwf;
-                    sumUW += W*U[f];
-                }
+                const scalar W = kernel_.W(Foam::sqrt(r2));
+                sumW += W;
+                sumPW += p[f]*W;
+                sumRhoRW += (rho[f]*W)*rwf;
+                sumUW += W*U[f];
             }
         );
 

@@ -100,7 +100,7 @@ public:
     virtual void correct
     (
         sphParticles& P,
-        const linkedCellList& search,
+        const neighbourList& nbrs,
         const equationOfState& eos,
         const wallMotion* motion,
         const scalar t

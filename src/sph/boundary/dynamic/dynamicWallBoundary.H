@@ -61,7 +61,7 @@ public:
     virtual void correct
     (
         sphParticles&,
-        const linkedCellList&,
+        const neighbourList&,
         const equationOfState&,
         const wallMotion*,
         const scalar

@@ -46,7 +46,7 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "sphParticles.H"
 #include "sphParameters.H"
-#include "linkedCellList.H"
+#include "neighbourList.H"
 #include "equationOfState.H"
 #include "sphKernel.H"
 #include "wallMotion.H"
@@ -102,12 +102,12 @@ public:
     virtual bool evolvesWallDensity() const = 0;
 
     //- The wall pass, after the equation of state has set p from rho and
-    //  the search holds the current positions: set the pressure, density
+    //  the lists hold every pair at the current positions: set the pressure, density
     //  and velocity the wall particles present to the fluid at time t
     virtual void correct
     (
         sphParticles& P,
-        const linkedCellList& search,
+        const neighbourList& nbrs,
         const equationOfState& eos,
         const wallMotion* motion,
         const scalar t

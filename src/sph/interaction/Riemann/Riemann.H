@@ -102,7 +102,7 @@ public:
     virtual void rates
     (
         const sphParticles& particles,
-        const linkedCellList& search,
+        const neighbourList& nbrs,
         const vector& g,
         const UList<vector>& Uwall,
         const bool wallDensity,

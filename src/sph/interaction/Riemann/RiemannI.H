@@ -16,7 +16,7 @@ void Foam::Riemann
 >::rates
 (
     const sphParticles& P,
-    const linkedCellList& search,
+    const neighbourList& nbrs,
     const vector& g,
     const UList<vector>& Uwall,
     const bool wallDensity,
@@ -42,7 +42,7 @@ void Foam::Riemann
         if (kind[a] != sphParticles::FLUID)
         {
             R.drhodt[a] =
-                wallDensity ? wallDensityRate(a, P, search, kernel_) : 0;
+                wallDensity ? wallDensityRate(a, P, nbrs, kernel_) : 0;
             R.dUdt[a] = Zero;
             continue;
         }
@@ -54,46 +54,71 @@ void Foam::Riemann
         vector acc = Zero;
         vector dx = Zero;
 
-        search.forEachNeighbour
+        // The pressure and density fluxes of one pair, from the Riemann
+        // state between a and b (b's velocity is the real wall velocity
+        // for a wall particle, not the viscous ghost)
+        auto riemannFluxes = [&]
+        (
+            const label b, const vector& rab, const scalar r,
+            const scalar F, const vector& uab
+        )
+        {
+            const scalar mb = m[b];
+            const scalar rhoB = rho[b];
+            const scalar pB = p[b];
+
+            const scalar uJump = -(uab & rab)/r;
+            const scalar beta = min(betaSlope*max(uJump, scalar(0)), scalar(1));
+            const scalar pStar = 0.5*(pA + pB + beta*impedance_*uJump);
+
+            acc -= (2*mb*pStar/(rhoA*rhoB)*F)*rab;
+            drho +=
+                rhoA*(mb/rhoB)
+               *((uab & rab) + r*(pA - pB - (rho0g & rab))*invZ)*F;
+        };
+
+        nbrs.forEachFluidNeighbour
         (
             a, x,
             [&](const label b, const vector& rab, const scalar r2)
             {
-                const bool fluidB = kind[b] == sphParticles::FLUID;
                 const scalar r = Foam::sqrt(r2);
                 const scalar F = kernel_.gradFactor(r);
                 const vector uab = ua - U[b];
-                const scalar mb = m[b];
-                const scalar rhoB = rho[b];
-                const scalar pB = p[b];
-
-                // U_L - U_R along e = -rab/r: positive when approaching
-                const scalar uJump = -(uab & rab)/r;
-                const scalar beta = min(betaSlope*max(uJump, scalar(0)), scalar(1));
-                const scalar pStar = 0.5*(pA + pB + beta*impedance_*uJump);
-
-                acc -= (2*mb*pStar/(rhoA*rhoB)*F)*rab;
-                drho +=
-                    rhoA*(mb/rhoB)
-                   *((uab & rab) + r*(pA - pB - (rho0g & rab))*invZ)*F;
+                riemannFluxes(b, rab, r, F, uab);
 
                 if constexpr (Viscosity::enabled)
                 {
-                    const vector uabV = fluidB ? uab : ua - Uwall[b];
-                    acc += viscosity_.accel(mb, rhoA, rhoB, rab, uabV, r2, F);
+                    acc += viscosity_.accel(m[b], rhoA, rho[b], rab, uab, r2, F);
                 }
-                if (fluidB)
+                if constexpr (DensityDiffusion::enabled)
                 {
-                    if constexpr (DensityDiffusion::enabled)
-                    {
-                        drho += densityDiffusion_.term(mb, rhoA, rhoB, rab, F);
-                    }
-                    if constexpr (Xsph::enabled)
-                    {
-                        dx += xsph_.term(mb, rhoA, rhoB, uab, kernel_.W(r));
-                    }
+                    drho += densityDiffusion_.term(m[b], rhoA, rho[b], rab, F);
                 }
-                else if constexpr (WallForce::enabled)
+                if constexpr (Xsph::enabled)
+                {
+                    dx += xsph_.term(m[b], rhoA, rho[b], uab, kernel_.W(r));
+                }
+            }
+        );
+
+        nbrs.forEachWallNeighbour
+        (
+            a, x,
+            [&](const label b, const vector& rab, const scalar r2)
+            {
+                const scalar r = Foam::sqrt(r2);
+                const scalar F = kernel_.gradFactor(r);
+                riemannFluxes(b, rab, r, F, ua - U[b]);
+
+                if constexpr (Viscosity::enabled)
+                {
+                    acc += viscosity_.accel
+                    (
+                        m[b], rhoA, rho[b], rab, ua - Uwall[b], r2, F
+                    );
+                }
+                if constexpr (WallForce::enabled)
                 {
                     acc += wallForce_.accel(rab, r2);
                 }

@@ -45,7 +45,7 @@ SourceFiles
 #include "sphParticles.H"
 #include "sphRates.H"
 #include "sphParameters.H"
-#include "linkedCellList.H"
+#include "neighbourList.H"
 #include "kernelEvaluator.H"
 
 namespace Foam
@@ -63,22 +63,19 @@ protected:
     (
         const label a,
         const sphParticles& P,
-        const linkedCellList& search,
+        const neighbourList& nbrs,
         const kernelEvaluator<Kernel>& kernel
     )
     {
         const vector& ua = P.U[a];
         scalar drho = 0;
-        search.forEachNeighbour
+        nbrs.forEachFluidNeighbour
         (
             a, P.x,
             [&](const label b, const vector& rab, const scalar r2)
             {
-                if (P.kind[b] == sphParticles::FLUID)
-                {
-                    const scalar F = kernel.gradFactor(Foam::sqrt(r2));
-                    drho += P.m[b]*((ua - P.U[b]) & rab)*F;
-                }
+                const scalar F = kernel.gradFactor(Foam::sqrt(r2));
+                drho += P.m[b]*((ua - P.U[b]) & rab)*F;
             }
         );
         return drho;
@@ -130,7 +127,7 @@ public:
     virtual void rates
     (
         const sphParticles& particles,
-        const linkedCellList& search,
+        const neighbourList& nbrs,
         const vector& g,
         const UList<vector>& Uwall,
         const bool wallDensity,

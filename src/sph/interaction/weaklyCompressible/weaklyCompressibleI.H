@@ -16,7 +16,7 @@ void Foam::weaklyCompressible
 >::rates
 (
     const sphParticles& P,
-    const linkedCellList& search,
+    const neighbourList& nbrs,
     const vector& g,
     const UList<vector>& Uwall,
     const bool wallDensity,
@@ -39,7 +39,7 @@ void Foam::weaklyCompressible
         if (kind[a] != sphParticles::FLUID)
         {
             R.drhodt[a] =
-                wallDensity ? wallDensityRate(a, P, search, kernel_) : 0;
+                wallDensity ? wallDensityRate(a, P, nbrs, kernel_) : 0;
             R.dUdt[a] = Zero;
             continue;
         }
@@ -51,7 +51,8 @@ void Foam::weaklyCompressible
         vector acc = Zero;
         vector dx = Zero;
 
-        search.forEachNeighbour
+        // Fluid neighbours: every term
+        nbrs.forEachFluidNeighbour
         (
             a, x,
             [&](const label b, const vector& rab, const scalar r2)
@@ -67,22 +68,42 @@ void Foam::weaklyCompressible
 
                 if constexpr (Viscosity::enabled)
                 {
-                    const vector uabV =
-                        kind[b] == sphParticles::FLUID ? uab : ua - Uwall[b];
-                    acc += viscosity_.accel(mb, rhoA, rhoB, rab, uabV, r2, F);
+                    acc += viscosity_.accel(mb, rhoA, rhoB, rab, uab, r2, F);
                 }
-                if (kind[b] == sphParticles::FLUID)
+                if constexpr (DensityDiffusion::enabled)
                 {
-                    if constexpr (DensityDiffusion::enabled)
-                    {
-                        drho += densityDiffusion_.term(mb, rhoA, rhoB, rab, F);
-                    }
-                    if constexpr (Xsph::enabled)
-                    {
-                        dx += xsph_.term(mb, rhoA, rhoB, uab, kernel_.W(r));
-                    }
+                    drho += densityDiffusion_.term(mb, rhoA, rhoB, rab, F);
                 }
-                else if constexpr (WallForce::enabled)
+                if constexpr (Xsph::enabled)
+                {
+                    dx += xsph_.term(mb, rhoA, rhoB, uab, kernel_.W(r));
+                }
+            }
+        );
+
+        // Wall neighbours: the viscous term sees the wall model's velocity,
+        // and the wall force acts; no density diffusion or XSPH
+        nbrs.forEachWallNeighbour
+        (
+            a, x,
+            [&](const label b, const vector& rab, const scalar r2)
+            {
+                const scalar F = kernel_.gradFactor(Foam::sqrt(r2));
+                const vector uab = ua - U[b];
+                const scalar mb = m[b];
+                const scalar rhoB = rho[b];
+
+                drho += mb*(uab & rab)*F;
+                acc -= (mb*(pA + p[b]/(rhoB*rhoB))*F)*rab;
+
+                if constexpr (Viscosity::enabled)
+                {
+                    acc += viscosity_.accel
+                    (
+                        mb, rhoA, rhoB, rab, ua - Uwall[b], r2, F
+                    );
+                }
+                if constexpr (WallForce::enabled)
                 {
                     acc += wallForce_.accel(rab, r2);
                 }

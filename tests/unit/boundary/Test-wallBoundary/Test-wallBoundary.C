@@ -109,8 +109,8 @@ int main(int argc, char *argv[])
     sphParticles P(scene(mesh, *eos));
     boundBox bb(P.x, false);
     bb.inflate(0.05);
-    linkedCellList search(bb, kernel->radius(), mesh.solutionD());
-    search.build(P.x);
+    neighbourList search(bb, kernel->radius(), 0.3*params.h, mesh.solutionD());
+    search.build(P);
 
     const scalar rhogH = 1000*9.81*H;
 

@@ -38,7 +38,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "sphInteraction.H"
-#include "linkedCellList.H"
+#include "neighbourList.H"
 #include "IFstream.H"
 #include "OFstream.H"
 #include "OSspecific.H"
@@ -164,11 +164,12 @@ sphRates evaluate
 {
     boundBox bb(P.x, false);
     bb.inflate(0.1);
-    linkedCellList search(bb, I.radius(), Vector<label>(1, 1, 0));
-    search.build(P.x);
+    // A skin, so that the lists hold pairs beyond the radius to be skipped
+    neighbourList nbrs(bb, I.radius(), 0.15*I.radius(), Vector<label>(1, 1, 0));
+    nbrs.build(P);
     sphRates R;
     R.setSize(P.size());
-    I.rates(P, search, g, Uwall ? *Uwall : P.U, wallDensity, R);
+    I.rates(P, nbrs, g, Uwall ? *Uwall : P.U, wallDensity, R);
     return R;
 }
 

@@ -1,0 +1,178 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::neighbourList
+
+Description
+    Verlet neighbour lists for the pair loops: for every particle, the
+    indices of the particles within the interaction radius plus a skin,
+    found once by two cell lists (fluid and wall particles kept apart) and
+    reused while no particle has moved more than half the skin since (two
+    particles then cannot have closed the skin between them). A rebuild
+    costs about one cell-list sweep; an evaluation reads only the lists,
+    which hold far fewer candidates than the 9 (2D) or 27 (3D) cells:
+    (R + s)^2/(9 R^2) of them in 2D.
+
+    What each particle holds, which is what the physics needs:
+    - a fluid particle: its fluid neighbours, then its wall neighbours
+      (forEachFluidNeighbour, forEachWallNeighbour), so the pair loops need
+      no test of the neighbour's kind;
+    - a wall particle: its fluid neighbours only. Walls never interact
+      with walls, and a wall particle with no fluid within R + s (a dry
+      wall) has an empty list and costs nothing until the next rebuild.
+      wetWalls() lists the others.
+
+    forEach*Neighbour(a, x, f) calls f(b, rab, r2) with rab = x[a] - x[b]
+    for every listed b with r2 < R^2, in the order of the cell sweep.
+
+SourceFiles
+    neighbourList.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef neighbourList_H
+#define neighbourList_H
+
+#include "linkedCellList.H"
+#include "sphParticles.H"
+
+namespace Foam
+{
+
+class neighbourList
+{
+    //- Interaction radius and its square
+    scalar radius_;
+    scalar radius2_;
+
+    //- Extra reach of the lists
+    scalar skin_;
+
+    //- Cell lists at radius + skin: fluid particles, wall particles
+    linkedCellList fluidCells_;
+    linkedCellList wallCells_;
+
+    //- List of particle a: nbr_[start_[a] .. start_[a + 1]), its wall
+    //  neighbours from wallStart_[a]
+    labelList start_;
+    labelList wallStart_;
+    labelList nbr_;
+
+    //- Wall particles with at least one fluid particle listed
+    labelList wetWalls_;
+
+    //- Positions at the last build
+    List<point> x0_;
+
+    label nBuilds_;
+
+
+public:
+
+    //- Bytes per particle held here besides the lists themselves
+    static constexpr label bytesPerParticle()
+    {
+        return 2*sizeof(label) + sizeof(point)
+          + 2*linkedCellList::bytesPerParticle();
+    }
+
+    neighbourList
+    (
+        const boundBox& bb,
+        const scalar radius,
+        const scalar skin,
+        const Vector<label>& active
+    );
+
+    scalar radius() const { return radius_; }
+    scalar skin() const { return skin_; }
+
+    //- Builds since construction
+    label nBuilds() const { return nBuilds_; }
+
+    //- Listed pairs (each particle's entries, summed)
+    label nEntries() const { return nbr_.size(); }
+
+    //- Bytes the lists hold now
+    label bytes() const;
+
+    //- True when the lists still hold every pair within the radius at
+    //  positions x: built for as many particles, none moved half the skin
+    bool valid(const UList<point>& x) const;
+
+    //- Forget the lists (after the particles are permuted)
+    void invalidate() { x0_.clear(); }
+
+    //- Build the lists at the particles' current positions
+    void build(const sphParticles& P);
+
+    //- Build if not valid(P.x); returns true if it built
+    bool update(const sphParticles& P);
+
+    const labelList& wetWalls() const { return wetWalls_; }
+
+    label nNeighbours(const label a) const
+    {
+        return start_[a + 1] - start_[a];
+    }
+
+    //- Every listed neighbour within the radius
+    template<class Func>
+    inline void forEachNeighbour
+    (
+        const label a, const UList<point>& x, Func&& f
+    ) const
+    {
+        forEachIn(start_[a], start_[a + 1], a, x, f);
+    }
+
+    //- Fluid neighbours (of a fluid or a wall particle)
+    template<class Func>
+    inline void forEachFluidNeighbour
+    (
+        const label a, const UList<point>& x, Func&& f
+    ) const
+    {
+        forEachIn(start_[a], wallStart_[a], a, x, f);
+    }
+
+    //- Wall neighbours of a fluid particle (none for a wall particle)
+    template<class Func>
+    inline void forEachWallNeighbour
+    (
+        const label a, const UList<point>& x, Func&& f
+    ) const
+    {
+        forEachIn(wallStart_[a], start_[a + 1], a, x, f);
+    }
+
+private:
+
+    template<class Func>
+    inline void forEachIn
+    (
+        const label begin, const label end,
+        const label a, const UList<point>& x, Func&& f
+    ) const
+    {
+        const point xa = x[a];
+        for (label k = begin; k < end; ++k)
+        {
+            const label b = nbr_[k];
+            const vector rab = xa - x[b];
+            const scalar r2 = magSqr(rab);
+            if (r2 < radius2_)
+            {
+                f(b, rab, r2);
+            }
+        }
+    }
+};
+
+} // End namespace Foam
+
+#endif
