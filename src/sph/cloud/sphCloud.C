@@ -135,9 +135,16 @@ void Foam::sphCloud::evaluate(const scalar t)
 void Foam::sphCloud::reorder()
 {
     search_->build(particles_.x);
-    particles_.reorder(search_->cellOrder());
+    const labelList& order = search_->cellOrder();
+    particles_.reorder(order);
     neighbours_->invalidate();
-    ratesCurrent_ = false;
+    if (ratesCurrent_)
+    {
+        // An integrator that reuses the end-of-step rates keeps them
+        sphParticles::permute(rates_.dUdt, order);
+        sphParticles::permute(rates_.drhodt, order);
+        sphParticles::permute(rates_.xsph, order);
+    }
 }
 
 
@@ -355,7 +362,7 @@ void Foam::sphCloud::evolve()
     {
         motion_->move(particles_, time().value());
     }
-    ratesCurrent_ = false;
+    ratesCurrent_ = integrator_->endRatesCurrent();
     ++nSteps_;
     ++stepIndex_;
 
@@ -363,6 +370,7 @@ void Foam::sphCloud::evolve()
     {
         search_->build(particles_.x);
         densityReinit_->correct(particles_, *search_);
+        ratesCurrent_ = false;
     }
 
     if (stepIndex_ % reorderInterval_ == 0)

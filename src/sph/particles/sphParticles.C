@@ -16,20 +16,6 @@ Foam::sphParticles::kindNames
 });
 
 
-namespace
-{
-    template<class ListType>
-    void permute(ListType& f, const Foam::labelUList& order)
-    {
-        ListType old(f);
-        forAll(order, i)
-        {
-            f[i] = old[order[i]];
-        }
-    }
-}
-
-
 void Foam::sphParticles::clear()
 {
     setSize(0);

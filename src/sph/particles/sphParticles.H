@@ -73,6 +73,17 @@ public:
     //- Permute every field: new[i] = old[order[i]]
     void reorder(const labelUList& order);
 
+    //- Permute one per-particle field the same way
+    template<class ListType>
+    static void permute(ListType& f, const labelUList& order)
+    {
+        ListType old(f);
+        forAll(order, i)
+        {
+            f[i] = old[order[i]];
+        }
+    }
+
     label count(const kindType k) const;
 
     bool isFluid(const label i) const { return kind[i] == FLUID; }

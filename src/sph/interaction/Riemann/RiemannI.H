@@ -35,6 +35,8 @@ void Foam::Riemann
     const scalar invZ = 1/impedance_;
     const scalar betaSlope = limiter_/c0_;
     const vector rho0g = rho0_*g;
+    prepare(P);
+    const UList<scalar>& invRho = invRho_;
 
     #pragma omp parallel for schedule(dynamic, 256)
     for (label a = 0; a < n; ++a)
@@ -54,27 +56,28 @@ void Foam::Riemann
         vector acc = Zero;
         vector dx = Zero;
 
+        sphPair q;
+        q.rhoA = rhoA;
+        q.invRhoA = invRho[a];
+
         // The pressure and density fluxes of one pair, from the Riemann
-        // state between a and b (b's velocity is the real wall velocity
-        // for a wall particle, not the viscous ghost)
+        // state between a and b (uab uses the real wall velocity for a
+        // wall particle, not the viscous ghost); q is set
         auto riemannFluxes = [&]
         (
-            const label b, const vector& rab, const scalar r,
-            const scalar F, const vector& uab
+            const label b, const scalar r, const vector& uab
         )
         {
-            const scalar mb = m[b];
-            const scalar rhoB = rho[b];
             const scalar pB = p[b];
-
-            const scalar uJump = -(uab & rab)/r;
+            const scalar ur = uab & q.rab;
+            const scalar uJump = -ur/r;
             const scalar beta = min(betaSlope*max(uJump, scalar(0)), scalar(1));
             const scalar pStar = 0.5*(pA + pB + beta*impedance_*uJump);
 
-            acc -= (2*mb*pStar/(rhoA*rhoB)*F)*rab;
+            acc -= (2*q.mb*pStar*q.invRhoA*q.invRhoB*q.F)*q.rab;
             drho +=
-                rhoA*(mb/rhoB)
-               *((uab & rab) + r*(pA - pB - (rho0g & rab))*invZ)*F;
+                rhoA*(q.mb*q.invRhoB)
+               *(ur + r*(pA - pB - (rho0g & q.rab))*invZ)*q.F;
         };
 
         nbrs.forEachFluidNeighbour
@@ -83,21 +86,26 @@ void Foam::Riemann
             [&](const label b, const vector& rab, const scalar r2)
             {
                 const scalar r = Foam::sqrt(r2);
-                const scalar F = kernel_.gradFactor(r);
+                q.mb = m[b];
+                q.rhoB = rho[b];
+                q.invRhoB = invRho[b];
+                q.rab = rab;
+                q.r2 = r2;
+                q.F = kernel_.gradFactor(r);
                 const vector uab = ua - U[b];
-                riemannFluxes(b, rab, r, F, uab);
+                riemannFluxes(b, r, uab);
 
                 if constexpr (Viscosity::enabled)
                 {
-                    acc += viscosity_.accel(m[b], rhoA, rho[b], rab, uab, r2, F);
+                    acc += viscosity_.accel(q, uab);
                 }
                 if constexpr (DensityDiffusion::enabled)
                 {
-                    drho += densityDiffusion_.term(m[b], rhoA, rho[b], rab, F);
+                    drho += densityDiffusion_.term(q);
                 }
                 if constexpr (Xsph::enabled)
                 {
-                    dx += xsph_.term(m[b], rhoA, rho[b], uab, kernel_.W(r));
+                    dx += xsph_.term(q.mb, rhoA, q.rhoB, uab, kernel_.W(r));
                 }
             }
         );
@@ -108,15 +116,17 @@ void Foam::Riemann
             [&](const label b, const vector& rab, const scalar r2)
             {
                 const scalar r = Foam::sqrt(r2);
-                const scalar F = kernel_.gradFactor(r);
-                riemannFluxes(b, rab, r, F, ua - U[b]);
+                q.mb = m[b];
+                q.rhoB = rho[b];
+                q.invRhoB = invRho[b];
+                q.rab = rab;
+                q.r2 = r2;
+                q.F = kernel_.gradFactor(r);
+                riemannFluxes(b, r, ua - U[b]);
 
                 if constexpr (Viscosity::enabled)
                 {
-                    acc += viscosity_.accel
-                    (
-                        m[b], rhoA, rho[b], rab, ua - Uwall[b], r2, F
-                    );
+                    acc += viscosity_.accel(q, ua - Uwall[b]);
                 }
                 if constexpr (WallForce::enabled)
                 {

@@ -18,6 +18,21 @@ namespace Foam
 }
 
 
+void Foam::sphInteraction::prepare(const sphParticles& P) const
+{
+    const label n = P.size();
+    invRho_.setSize(n);
+    pOverRho2_.setSize(n);
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar inv = 1/P.rho[i];
+        invRho_[i] = inv;
+        pOverRho2_[i] = P.p[i]*inv*inv;
+    }
+}
+
+
 Foam::wordList Foam::sphInteraction::parts(const word& key)
 {
     // formulation<kernel,viscosity,XSPH,wallForce,densityDiffusion>

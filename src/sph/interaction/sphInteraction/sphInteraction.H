@@ -47,6 +47,7 @@ SourceFiles
 #include "sphParameters.H"
 #include "neighbourList.H"
 #include "kernelEvaluator.H"
+#include "sphPair.H"
 
 namespace Foam
 {
@@ -54,6 +55,13 @@ namespace Foam
 class sphInteraction
 {
 protected:
+
+    //- Per-particle 1/rho and p/rho^2 of the current evaluation
+    mutable List<scalar> invRho_;
+    mutable List<scalar> pOverRho2_;
+
+    //- Fill invRho_ and pOverRho2_ from the particles
+    void prepare(const sphParticles& P) const;
 
     //- drho/dt of wall particle a over its fluid neighbours (dynamic
     //  walls, either formulation: wall-wall pairs of one rigid wall have
@@ -119,6 +127,12 @@ public:
 
     //- Kinematic viscosity (for the viscous time-step limit)
     virtual scalar nu() const = 0;
+
+    //- Bytes per particle of the per-evaluation arrays
+    static constexpr label bytesPerParticle()
+    {
+        return 2*sizeof(scalar);
+    }
 
     //- Rates of all particles; p must be up to date, and the wall
     //  particles' p, rho set by the wall model. Uwall: the velocity each

@@ -27,11 +27,13 @@ void Foam::weaklyCompressible
     const UList<point>& x = P.x;
     const UList<vector>& U = P.U;
     const UList<scalar>& rho = P.rho;
-    const UList<scalar>& p = P.p;
     const UList<scalar>& m = P.m;
     const UList<label>& kind = P.kind;
 
     const scalar eps = xsph_.epsilon();
+    prepare(P);
+    const UList<scalar>& invRho = invRho_;
+    const UList<scalar>& pOverRho2 = pOverRho2_;
 
     #pragma omp parallel for schedule(dynamic, 256)
     for (label a = 0; a < n; ++a)
@@ -45,11 +47,21 @@ void Foam::weaklyCompressible
         }
 
         const vector& ua = U[a];
+        const scalar pA = pOverRho2[a];
         scalar drho = 0;
-        const scalar rhoA = rho[a];
-        const scalar pA = p[a]/(rhoA*rhoA);
         vector acc = Zero;
         vector dx = Zero;
+
+        sphPair q;
+        q.rhoA = rho[a];
+        q.invRhoA = invRho[a];
+
+        // The pressure gradient and continuity terms of pair a-b; q is set
+        auto pressureAndContinuity = [&](const label b, const vector& uab)
+        {
+            drho += q.mb*(uab & q.rab)*q.F;
+            acc -= (q.mb*(pA + pOverRho2[b])*q.F)*q.rab;
+        };
 
         // Fluid neighbours: every term
         nbrs.forEachFluidNeighbour
@@ -58,25 +70,26 @@ void Foam::weaklyCompressible
             [&](const label b, const vector& rab, const scalar r2)
             {
                 const scalar r = Foam::sqrt(r2);
-                const scalar F = kernel_.gradFactor(r);
+                q.mb = m[b];
+                q.rhoB = rho[b];
+                q.invRhoB = invRho[b];
+                q.rab = rab;
+                q.r2 = r2;
+                q.F = kernel_.gradFactor(r);
                 const vector uab = ua - U[b];
-                const scalar mb = m[b];
-                const scalar rhoB = rho[b];
-
-                drho += mb*(uab & rab)*F;
-                acc -= (mb*(pA + p[b]/(rhoB*rhoB))*F)*rab;
+                pressureAndContinuity(b, uab);
 
                 if constexpr (Viscosity::enabled)
                 {
-                    acc += viscosity_.accel(mb, rhoA, rhoB, rab, uab, r2, F);
+                    acc += viscosity_.accel(q, uab);
                 }
                 if constexpr (DensityDiffusion::enabled)
                 {
-                    drho += densityDiffusion_.term(mb, rhoA, rhoB, rab, F);
+                    drho += densityDiffusion_.term(q);
                 }
                 if constexpr (Xsph::enabled)
                 {
-                    dx += xsph_.term(mb, rhoA, rhoB, uab, kernel_.W(r));
+                    dx += xsph_.term(q.mb, q.rhoA, q.rhoB, uab, kernel_.W(r));
                 }
             }
         );
@@ -88,20 +101,17 @@ void Foam::weaklyCompressible
             a, x,
             [&](const label b, const vector& rab, const scalar r2)
             {
-                const scalar F = kernel_.gradFactor(Foam::sqrt(r2));
-                const vector uab = ua - U[b];
-                const scalar mb = m[b];
-                const scalar rhoB = rho[b];
-
-                drho += mb*(uab & rab)*F;
-                acc -= (mb*(pA + p[b]/(rhoB*rhoB))*F)*rab;
+                q.mb = m[b];
+                q.rhoB = rho[b];
+                q.invRhoB = invRho[b];
+                q.rab = rab;
+                q.r2 = r2;
+                q.F = kernel_.gradFactor(Foam::sqrt(r2));
+                pressureAndContinuity(b, ua - U[b]);
 
                 if constexpr (Viscosity::enabled)
                 {
-                    acc += viscosity_.accel
-                    (
-                        mb, rhoA, rhoB, rab, ua - Uwall[b], r2, F
-                    );
+                    acc += viscosity_.accel(q, ua - Uwall[b]);
                 }
                 if constexpr (WallForce::enabled)
                 {

@@ -26,7 +26,7 @@ Description
 
 Usage
     \verbatim
-        timeIntegration  symplectic;   // symplectic | predictorCorrector
+        timeIntegration  symplectic;   // symplectic | predictorCorrector | leapfrog
         timeStep
         {
             acousticCoeff   0.25;
@@ -38,7 +38,7 @@ Usage
     Where the entries comprise (in constant/sphProperties):
     \table
         Property               | Description                      | Required | Default value
-        timeIntegration        | symplectic or predictorCorrector | no       | symplectic
+        timeIntegration        | symplectic, predictorCorrector or leapfrog | no       | symplectic
         timeStep/acousticCoeff | Ca, 1e-3 to 1                    | no       | 0.25
         timeStep/forceCoeff    | Cf, 1e-3 to 1                    | no       | 0.25
         timeStep/viscousCoeff  | Cv, 1e-3 to 1                    | no       | 0.125
@@ -103,6 +103,10 @@ public:
     //- Advance by dt. R holds the rates at the start of the step on entry;
     //  evaluate(tau) refreshes R from the current particle state at the
     //  stage time t + tau (moving walls are placed at that time first).
+    //- Whether the rates advance() leaves in R are those of the new state
+    //  (then the next step reuses them instead of evaluating again)
+    virtual bool endRatesCurrent() const { return false; }
+
     virtual void advance
     (
         sphParticles& P,

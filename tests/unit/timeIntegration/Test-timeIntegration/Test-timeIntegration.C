@@ -74,7 +74,12 @@ namespace
             (
                 P, R, [&](const scalar) { rates(P, R); }, dt
             );
-            rates(P, R);
+            // As the cloud: an integrator whose end-of-step rates are
+            // current is not evaluated again
+            if (!integrator->endRatesCurrent())
+            {
+                rates(P, R);
+            }
         }
 
         FixedList<scalar, 3> e(Zero);

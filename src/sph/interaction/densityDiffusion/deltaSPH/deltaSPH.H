@@ -47,6 +47,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "sphParameters.H"
+#include "sphPair.H"
 #include "sphCheck.H"
 
 namespace Foam
@@ -85,8 +86,7 @@ struct deltaSPH
     //- Contribution to drho_a/dt; rab = x_a - x_b, F: grad_a W = F rab
     inline scalar term
     (
-        const scalar mb, const scalar rhoA, const scalar rhoB,
-        const vector& rab, const scalar F
+        const sphPair& q
     ) const;
 };
 

@@ -7,10 +7,9 @@ License
 
 inline Foam::scalar Foam::sphDensityDiffusionModels::deltaSPH::term
 (
-    const scalar mb, const scalar rhoA, const scalar rhoB,
-    const vector& rab, const scalar F
+    const sphPair& q
 ) const
 {
     // psi . grad W = -2 (rho_b - rho_a - rhoH_ba) F, rhoH_ba = -rhoHGrad.rab
-    return -2*coeff_*(rhoB - rhoA + (rhoHGrad_ & rab))*F*mb/rhoB;
+    return -2*coeff_*(q.rhoB - q.rhoA + (rhoHGrad_ & q.rab))*q.F*q.mb*q.invRhoB;
 }

@@ -25,6 +25,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "sphParameters.H"
+#include "sphPair.H"
 #include "sphCheck.H"
 
 namespace Foam
@@ -41,7 +42,7 @@ struct none
 
     inline scalar term
     (
-        const scalar, const scalar, const scalar, const vector&, const scalar
+        const sphPair&
     ) const;
 };
 

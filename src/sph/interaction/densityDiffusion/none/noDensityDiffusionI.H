@@ -7,7 +7,7 @@ License
 
 inline Foam::scalar Foam::sphDensityDiffusionModels::none::term
 (
-    const scalar, const scalar, const scalar, const vector&, const scalar
+    const sphPair&
 ) const
 {
     return 0;

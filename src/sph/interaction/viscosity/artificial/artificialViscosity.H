@@ -39,6 +39,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "sphParameters.H"
+#include "sphPair.H"
 #include "sphCheck.H"
 
 namespace Foam
@@ -72,8 +73,7 @@ struct artificial
 
     inline vector accel
     (
-        const scalar mb, const scalar rhoA, const scalar rhoB,
-        const vector& rab, const vector& uab, const scalar r2, const scalar F
+        const sphPair& q, const vector& uab
     ) const;
 };
 

@@ -7,12 +7,12 @@ License
 
 inline Foam::vector Foam::sphViscosityModels::artificial::accel
 (
-    const scalar mb, const scalar rhoA, const scalar rhoB,
-    const vector& rab, const vector& uab, const scalar r2, const scalar F
+    const sphPair& q, const vector& uab
 ) const
 {
-    const scalar ur = uab & rab;
-    if (ur >= 0) return Zero;
-    const scalar PiAB = -alphaCh_*ur/((r2 + eta2_)*0.5*(rhoA + rhoB));
-    return (-mb*PiAB*F)*rab;
+    // Approaching pairs only
+    const scalar ur = uab & q.rab;
+    const scalar PiAB =
+        ur < 0 ? -alphaCh_*ur/((q.r2 + eta2_)*0.5*(q.rhoA + q.rhoB)) : 0;
+    return (-q.mb*PiAB*q.F)*q.rab;
 }

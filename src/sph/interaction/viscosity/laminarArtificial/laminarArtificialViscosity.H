@@ -52,8 +52,7 @@ struct laminarArtificial
 
     inline vector accel
     (
-        const scalar mb, const scalar rhoA, const scalar rhoB,
-        const vector& rab, const vector& uab, const scalar r2, const scalar F
+        const sphPair& q, const vector& uab
     ) const;
 };
 

@@ -7,11 +7,8 @@ License
 
 inline Foam::vector Foam::sphViscosityModels::laminarArtificial::accel
 (
-    const scalar mb, const scalar rhoA, const scalar rhoB,
-    const vector& rab, const vector& uab, const scalar r2, const scalar F
+    const sphPair& q, const vector& uab
 ) const
 {
-    return
-        lam_.accel(mb, rhoA, rhoB, rab, uab, r2, F)
-      + art_.accel(mb, rhoA, rhoB, rab, uab, r2, F);
+    return lam_.accel(q, uab) + art_.accel(q, uab);
 }

@@ -25,6 +25,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "sphParameters.H"
+#include "sphPair.H"
 #include "sphCheck.H"
 
 namespace Foam
@@ -43,8 +44,7 @@ struct none
 
     inline vector accel
     (
-        const scalar, const scalar, const scalar,
-        const vector&, const vector&, const scalar, const scalar
+        const sphPair&, const vector&
     ) const;
 };
 

@@ -7,8 +7,7 @@ License
 
 inline Foam::vector Foam::sphViscosityModels::none::accel
 (
-    const scalar, const scalar, const scalar,
-    const vector&, const vector&, const scalar, const scalar
+    const sphPair&, const vector&
 ) const
 {
     return Zero;
