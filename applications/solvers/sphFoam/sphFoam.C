@@ -107,7 +107,8 @@ int main(int argc, char *argv[])
         << scalar(cloud.nEvaluations())*np/max(loopTime, VSMALL)
         << " particle-steps/s, "
         << scalar(cloud.nSteps())*np/max(loopTime, VSMALL)
-        << " particle-time-steps/s" << nl << endl;
+        << " particle-time-steps/s, " << cloud.nAdvectionSteps()
+        << " advection steps" << nl << endl;
 
     return 0;
 }

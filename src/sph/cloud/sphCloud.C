@@ -13,6 +13,7 @@ License
 #include "uniformDimensionedFields.H"
 #include "Time.H"
 #include "IFstream.H"
+#include <cmath>
 
 namespace Foam
 {
@@ -80,6 +81,10 @@ void Foam::sphCloud::readResolution()
     acousticCoeff_ = sphCheck::inRange<scalar>(ts, "acousticCoeff", 1e-3, 1, 0.25);
     forceCoeff_ = sphCheck::inRange<scalar>(ts, "forceCoeff", 1e-3, 1, 0.25);
     viscousCoeff_ = sphCheck::inRange<scalar>(ts, "viscousCoeff", 1e-3, 1, 0.125);
+    advectionCoeff_ =
+        sphCheck::inRange<scalar>(ts, "advectionCoeff", 0, 1, 0);
+    maxAdvectionSteps_ =
+        sphCheck::inRange<label>(ts, "maxAcousticSubSteps", 1, 100000, 1000);
 }
 
 
@@ -194,6 +199,7 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     reorderInterval_(20),
     nSteps_(0),
     nEvaluations_(0),
+    nAdvectionSteps_(0),
     stepIndex_(0)
 {
     readResolution();
@@ -305,17 +311,20 @@ Foam::sphCloud::~sphCloud()
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::sphCloud::maxDeltaT()
+Foam::scalar Foam::sphCloud::acousticDeltaT(const scalar t)
 {
     if (!ratesCurrent_)
     {
-        evaluate(time().value());
+        evaluate(t);
     }
 
+    const label n = particles_.size();
+    const UList<label>& kind = particles_.kind;
     scalar rhoMax = 0, f2Max = 0;
-    forAll(particles_.rho, i)
+    #pragma omp parallel for schedule(static) reduction(max: rhoMax, f2Max)
+    for (label i = 0; i < n; ++i)
     {
-        if (particles_.kind[i] == sphParticles::FLUID)
+        if (kind[i] == sphParticles::FLUID)
         {
             rhoMax = max(rhoMax, particles_.rho[i]);
             f2Max = max(f2Max, magSqr(rates_.dUdt[i]));
@@ -336,12 +345,47 @@ Foam::scalar Foam::sphCloud::maxDeltaT()
 }
 
 
-void Foam::sphCloud::evolve()
+Foam::scalar Foam::sphCloud::advectionDeltaT()
+{
+    const scalar dtAcoustic = acousticDeltaT(time().value());
+
+    // The fastest particle, or the speed its acceleration gives it over
+    // h (a column at rest has none): it crosses advectionCoeff h
+    const label n = particles_.size();
+    const UList<label>& kind = particles_.kind;
+    scalar u2Max = 0, f2Max = 0;
+    #pragma omp parallel for schedule(static) reduction(max: u2Max, f2Max)
+    for (label i = 0; i < n; ++i)
+    {
+        if (kind[i] == sphParticles::FLUID)
+        {
+            u2Max = max(u2Max, magSqr(particles_.U[i]));
+            f2Max = max(f2Max, magSqr(rates_.dUdt[i]));
+        }
+    }
+    const scalar h = params_.h;
+    const scalar uMax =
+        max(Foam::sqrt(u2Max), Foam::sqrt(h*Foam::sqrt(f2Max)));
+    return
+        uMax > 0
+      ? max(advectionCoeff_*h/uMax, dtAcoustic)
+      : maxAdvectionSteps_*dtAcoustic;
+}
+
+
+Foam::scalar Foam::sphCloud::maxDeltaT()
+{
+    return
+        advectionCoeff_ > 0
+      ? min(advectionDeltaT(), maxAdvectionSteps_*acousticDeltaT(time().value()))
+      : acousticDeltaT(time().value());
+}
+
+
+void Foam::sphCloud::acousticStep(const scalar t0, const scalar dt)
 {
     // Moving walls at each stage time of the integrator and at the end;
     // the wall model constrains the wall state after each stage
-    const scalar dt = time().deltaTValue();
-    const scalar t0 = time().value() - dt;
     if (!ratesCurrent_)
     {
         evaluate(t0);
@@ -360,7 +404,7 @@ void Foam::sphCloud::evolve()
     boundary_->constrain(particles_);
     if (motion_)
     {
-        motion_->move(particles_, time().value());
+        motion_->move(particles_, t0 + dt);
     }
     ratesCurrent_ = integrator_->endRatesCurrent();
     ++nSteps_;
@@ -372,12 +416,40 @@ void Foam::sphCloud::evolve()
         densityReinit_->correct(particles_, *search_);
         ratesCurrent_ = false;
     }
+    checkState();
+}
 
-    if (stepIndex_ % reorderInterval_ == 0)
+
+void Foam::sphCloud::evolve()
+{
+    const scalar t1 = time().value();
+    const scalar t0 = t1 - time().deltaTValue();
+
+    if (advectionCoeff_ > 0)
     {
+        // Dual criteria: acoustic sub-steps to the end of the advection
+        // step, each at the acoustic limit of its start, shortened evenly
+        // so that the last one is not a sliver
+        scalar t = t0;
+        while (t1 - t > 1e-9*(t1 - t0))
+        {
+            const scalar left = t1 - t;
+            const scalar n = std::ceil(left/acousticDeltaT(t) - 1e-9);
+            const scalar dt = n > 1 ? left/n : left;
+            acousticStep(t, dt);
+            t += dt;
+        }
+        ++nAdvectionSteps_;
         reorder();
     }
-    checkState();
+    else
+    {
+        acousticStep(t0, t1 - t0);
+        if (stepIndex_ % reorderInterval_ == 0)
+        {
+            reorder();
+        }
+    }
 }
 
 

@@ -39,7 +39,20 @@ Usage
         neighbourSkin    0.3;               // Verlet skin, times h
         maxParticles     2000000;           // optional: refuse larger cases
         maxDensityVariation 0.2;            // divergence stop, |rho/rho0-1|
+        timeStep         { advectionCoeff 0.25; }   // dual-criteria stepping
     \endverbatim
+
+    Dual-criteria time stepping (Zhang, Rezavand & Hu 2020, as SPHinXsys),
+    on when timeStep/advectionCoeff > 0: runTime's time step is the
+    advection step, advectionCoeff h over the fastest particle speed (or
+    sqrt(h |a|) where that is larger), and the cloud fills it with acoustic
+    sub-steps of the selected integrator, each at the acoustic, force and
+    viscous limit. The particles are sorted by cell (and so their neighbour
+    lists rebuilt) once per advection step; function objects and writes see
+    the advection steps only. The sub-steps re-evaluate the kernels at the
+    particles' positions: SPHinXsys freezes the kernel values and gradients
+    of the advection step instead, at 16 bytes per pair of memory and a
+    configuration error of order of the advection step's displacement.
 
     Where the entries comprise:
     \table
@@ -61,6 +74,8 @@ Usage
         timeStep/acousticCoeff | Ca of the acoustic limit, 1e-3 to 1              | no       | 0.25
         timeStep/forceCoeff    | Cf of the force limit, 1e-3 to 1                 | no       | 0.25
         timeStep/viscousCoeff  | Cv of the viscous limit, 1e-3 to 1               | no       | 0.125
+        timeStep/advectionCoeff | > 0: dual-criteria stepping, 0 to 1             | no       | 0
+        timeStep/maxAcousticSubSteps | Sub-steps per advection step, at most      | no       | 1000
         reportInterval         | Steps between log lines (sphFoam)                | no       | 100
     \endtable
 
@@ -125,11 +140,14 @@ class sphCloud
     //- Steps of this run
     label nSteps_;
     label nEvaluations_;
+    label nAdvectionSteps_;
     //- Steps since the particles were generated (kept across restarts)
     label stepIndex_;
     scalar acousticCoeff_;
     scalar forceCoeff_;
     scalar viscousCoeff_;
+    scalar advectionCoeff_;
+    label maxAdvectionSteps_;
     scalar maxDensityVariation_;
 
     // Private Member Functions
@@ -147,6 +165,16 @@ class sphCloud
         //- Recompute p, the neighbour grid, the wall state at time t and
         //  the rates
         void evaluate(const scalar t);
+
+        //- The acoustic, force and viscous limit at the current state
+        //  (evaluated at time t first if the rates are not current)
+        scalar acousticDeltaT(const scalar t);
+
+        //- The advection limit: advectionCoeff h over the fastest speed
+        scalar advectionDeltaT();
+
+        //- One integrator step from t0 to t0 + dt, with the divergence check
+        void acousticStep(const scalar t0, const scalar dt);
 
         //- Sort all particle fields by cell
         void reorder();
@@ -193,15 +221,20 @@ public:
         //- Force evaluations (every particle's rates) since the start
         label nEvaluations() const { return nEvaluations_; }
 
+        //- Advection steps (dual-criteria time stepping; else 0)
+        label nAdvectionSteps() const { return nAdvectionSteps_; }
+
         //- Neighbour-list builds since the start
         label nNeighbourBuilds() const { return neighbours_->nBuilds(); }
 
     // Evolution
 
-        //- Largest stable time step of the current state (eq. 10)
+        //- Largest stable time step of the current state (eq. 10), or with
+        //  dual-criteria stepping the advection step
         scalar maxDeltaT();
 
-        //- Advance all particles by the time step of runTime
+        //- Advance all particles by the time step of runTime: one
+        //  integrator step, or acoustic sub-steps filling the advection step
         void evolve();
 
         //- Log line: particles, max |U|, max |rho/rho0 - 1|
