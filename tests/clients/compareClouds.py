@@ -23,11 +23,24 @@ def read_labels(d, name):
     return list(map(int, t.split()))
 
 
-a, b, tol = sys.argv[1], sys.argv[2], float(sys.argv[3])
-pa = dict(zip(read_labels(a, 'origId'), read_positions(a)))
-pb = dict(zip(read_labels(b, 'origId'), read_positions(b)))
-if set(pa) != set(pb) or not pa:
-    print('FAIL: different particles', len(pa), len(pb)); sys.exit(1)
-dmax = max(max(abs(x - y) for x, y in zip(pa[k], pb[k])) for k in pa)
-print('%d particles, max position difference %.3e m (tol %g)' % (len(pa), dmax, tol))
-sys.exit(0 if dmax <= tol else 1)
+def read_cloud(d):
+    """Positions by origId"""
+    return dict(zip(read_labels(d, 'origId'), read_positions(d)))
+
+
+def differences(pa, pb):
+    """Per-particle largest component difference; None if the particles differ"""
+    if set(pa) != set(pb) or not pa:
+        return None
+    return [max(abs(x - y) for x, y in zip(pa[k], pb[k])) for k in pa]
+
+
+if __name__ == '__main__':
+    a, b, tol = sys.argv[1], sys.argv[2], float(sys.argv[3])
+    pa, pb = read_cloud(a), read_cloud(b)
+    d = differences(pa, pb)
+    if d is None:
+        print('FAIL: different particles', len(pa), len(pb)); sys.exit(1)
+    dmax = max(d)
+    print('%d particles, max position difference %.3e m (tol %g)' % (len(pa), dmax, tol))
+    sys.exit(0 if dmax <= tol else 1)
