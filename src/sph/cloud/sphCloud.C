@@ -66,9 +66,17 @@ void Foam::sphCloud::readResolution()
             << params_.nDim << "D" << exit(FatalIOError);
     }
 
+    // By default as many layers as the support is deep: a fluid particle
+    // on the wall face then has a full kernel of wall particles, and no
+    // layer lies beyond every fluid particle's reach
+    const label supportLayers =
+        min(label(std::ceil(kernel_->radius()/params_.dx - 1e-6)), label(10));
     wallLayers_ =
         dict_.found("walls")
-      ? sphCheck::inRange<label>(dict_.subDict("walls"), "layers", 1, 10, 4)
+      ? sphCheck::inRange<label>
+        (
+            dict_.subDict("walls"), "layers", 1, 10, supportLayers
+        )
       : 0;
     reorderInterval_ =
         sphCheck::inRange<label>(dict_, "reorderInterval", 1, 100000, 20);

@@ -62,7 +62,7 @@ Usage
         smoothingRatio         | h/dx, 1 to 3                                     | no       | 1.3
         kernel                 | cubicSpline, wendlandC2 or quinticSpline         | no       | cubicSpline
         walls/patches          | Planar patches with wall particles behind them   | no       | none
-        walls/layers           | Wall layers, 1 to 10                             | no       | 4
+        walls/layers           | Wall layers, 1 to 10                             | no       | support/dx, rounded up (3: cubicSpline, h/dx 1.3)
         walls/motion           | Prescribed motion per patch (wallMotion)         | no       | none
         wallBoundary           | Wall model: dynamic or Adami (wallBoundary)      | no       | dynamic
         densityReinitialisation| {type none or Shepard; interval N}               | no       | none
