@@ -162,6 +162,9 @@ class sphCloud
         //  more memory than the machine has available (sphCloudMemory.C)
         void checkMemory(const scalar nFluid, const scalar nWall) const;
 
+        //- Entries of a bulk fluid particle's neighbour list, estimated
+        scalar neighbourEntries() const;
+
         //- Recompute p, the neighbour grid, the wall state at time t and
         //  the rates
         void evaluate(const scalar t);

@@ -12,18 +12,20 @@ Description
 
     Bytes per particle are summed from the per-particle fields of the
     classes that hold them (state, rates, the integrator's start-of-step
-    copy, the neighbour search, the .vtp arrays of a write): 324 B in
-    double precision with 32-bit labels. The peak resident memory of
-    tutorials/damBreak grows by 317-339 B per particle between 6 432 and
-    124 232 particles (doc/benchmark.md), on top of about 80 MB for the
-    libraries and the mesh, which the process holds already when it checks.
-
+    copy, the wall model, the neighbour search and lists' bookkeeping, the
+    per-evaluation reciprocals, the .vtp arrays of a write), plus the
+    neighbour lists, estimated from the particles within the radius plus
+    the skin of a bulk fluid particle (a wall particle: half as many). The
+    measured growth of peak resident memory per particle is in
+    doc/benchmark.md; the process holds about 80 MB for the libraries and
+    the mesh already when it checks.
 \*---------------------------------------------------------------------------*/
 
 #include "sphCloud.H"
 #include "sphCheck.H"
 #include "vtpSeriesWriter.H"
 #include "IFstream.H"
+#include "mathematicalConstants.H"
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -76,7 +78,21 @@ Foam::label Foam::sphCloud::bytesPerParticle()
         + sphTimeIntegration::bytesPerParticle()
         + wallBoundary::bytesPerParticle()
         + densityReinitialisation::bytesPerParticle()
-        + linkedCellList::bytesPerParticle();
+        + linkedCellList::bytesPerParticle()
+        + neighbourList::bytesPerParticle()
+        + sphInteraction::bytesPerParticle();
+}
+
+
+Foam::scalar Foam::sphCloud::neighbourEntries() const
+{
+    // Particles within the radius plus the skin of a fluid particle in the
+    // bulk, at the initial spacing (a wall particle lists its fluid
+    // neighbours only: at most about half as many)
+    const scalar reach =
+        (kernel_->radius() + neighbourSkin_*params_.h)/params_.dx;
+    const scalar pi = constant::mathematical::pi;
+    return params_.nDim == 3 ? 4*pi/3*pow3(reach) : pi*sqr(reach);
 }
 
 
@@ -92,13 +108,15 @@ Foam::label Foam::sphCloud::peakBytesPerParticle()
 void Foam::sphCloud::checkMemory(const scalar nFluid, const scalar nWall) const
 {
     const scalar n = nFluid + nWall;
-    const double bytes = n*peakBytesPerParticle();
+    const double bytes =
+        n*peakBytesPerParticle()
+      + (nFluid + 0.5*nWall)*neighbourEntries()*sizeof(label);
     const label maxParticles =
         sphCheck::inRange<label>(dict_, "maxParticles", 1, labelMax/2, labelMax/2);
 
     Info<< "sphCloud " << name() << ": about " << nFluid
         << " fluid and " << nWall << " wall particles, "
-        << megabytes(bytes) << " (" << peakBytesPerParticle()
+        << megabytes(bytes) << " (" << label(bytes/max(n, scalar(1)))
         << " B/particle)" << endl;
 
     const double avail = availableBytes();
@@ -108,7 +126,7 @@ void Foam::sphCloud::checkMemory(const scalar nFluid, const scalar nWall) const
             << "particleSpacing " << params_.dx << " in " << dict_.name()
             << " gives about " << n << " particles (" << nFluid
             << " fluid, " << nWall << " wall), which need about "
-            << megabytes(bytes) << " (" << peakBytesPerParticle()
+            << megabytes(bytes) << " (" << label(bytes/max(n, scalar(1)))
             << " B/particle); the machine has " << megabytes(avail)
             << " available" << nl
             << "    allowed: particleSpacing >= "

@@ -6,10 +6,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "neighbourList.H"
+#include "labelPair.H"
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 
 Foam::neighbourList::neighbourList
@@ -74,73 +72,57 @@ void Foam::neighbourList::build(const sphParticles& P)
 
     start_.setSize(n + 1);
     wallStart_.setSize(n);
-    start_[0] = 0;
 
-    // One sweep: each thread lists a contiguous block of particles into its
-    // own buffer (counts into start_[a + 1]); the buffers are then copied
-    // into place after a prefix sum
-    #ifdef _OPENMP
-    const label nThreads = omp_get_max_threads();
-    #else
-    const label nThreads = 1;
-    #endif
-    List<DynamicList<label>> local(nThreads);
-    labelList blockStart(nThreads + 1);
-    forAll(blockStart, t)
+    // Two sweeps, count then fill, straight into the one list: no second
+    // copy of the lists is ever held (thread-local buffers would double the
+    // peak memory the lists take)
+    auto sweep = [&](const label a, auto&& add)
     {
-        blockStart[t] = (n*t)/nThreads;
-    }
-
-    #pragma omp parallel num_threads(nThreads)
-    {
-        #ifdef _OPENMP
-        const label t = omp_get_thread_num();
-        #else
-        const label t = 0;
-        #endif
-        DynamicList<label>& L = local[t];
-        L.reserve(32*(blockStart[t + 1] - blockStart[t]));
-        for (label a = blockStart[t]; a < blockStart[t + 1]; ++a)
+        label nFluid = 0, nAll = 0;
+        fluidCells_.forEachNear
+        (
+            x[a], x,
+            [&](const label b, const vector&, const scalar)
+            {
+                if (b != a) add(nAll++, b);
+            }
+        );
+        nFluid = nAll;
+        if (kind[a] == sphParticles::FLUID)
         {
-            const label s = L.size();
-            fluidCells_.forEachNear
+            wallCells_.forEachNear
             (
                 x[a], x,
                 [&](const label b, const vector&, const scalar)
                 {
-                    if (b != a) L.append(b);
+                    add(nAll++, b);
                 }
             );
-            wallStart_[a] = L.size() - s;
-            if (kind[a] == sphParticles::FLUID)
-            {
-                wallCells_.forEachNear
-                (
-                    x[a], x,
-                    [&](const label b, const vector&, const scalar)
-                    {
-                        L.append(b);
-                    }
-                );
-            }
-            start_[a + 1] = L.size() - s;
         }
+        return labelPair(nFluid, nAll);
+    };
+
+    #pragma omp parallel for schedule(dynamic, 256)
+    for (label a = 0; a < n; ++a)
+    {
+        const labelPair c = sweep(a, [](const label, const label) {});
+        wallStart_[a] = c.first();
+        start_[a + 1] = c.second();
     }
 
+    start_[0] = 0;
     for (label a = 0; a < n; ++a)
     {
         start_[a + 1] += start_[a];
     }
+    nbr_.clear();               // free first: no old and new list at once
     nbr_.setSize(start_[n]);
 
-    #pragma omp parallel for num_threads(nThreads) schedule(static, 1)
-    for (label t = 0; t < nThreads; ++t)
+    #pragma omp parallel for schedule(dynamic, 256)
+    for (label a = 0; a < n; ++a)
     {
-        const DynamicList<label>& L = local[t];
-        std::copy(L.begin(), L.end(), nbr_.begin() + start_[blockStart[t]]);
-    }
-    forAll(wallStart_, a)
-    {
+        label* list = nbr_.begin() + start_[a];
+        sweep(a, [list](const label k, const label b) { list[k] = b; });
         wallStart_[a] += start_[a];
     }
 
