@@ -458,6 +458,15 @@ void Foam::sphCloud::evolve()
             reorder();
         }
     }
+
+    // A run restarted from this time starts with new neighbour lists and
+    // rates evaluated at the written state: so does this run, and the two
+    // stay bitwise equal (the summation order follows the lists)
+    if (time().writeTime())
+    {
+        neighbours_->invalidate();
+        ratesCurrent_ = false;
+    }
 }
 
 
