@@ -8,6 +8,10 @@ License
 #include "sphCloudSurvey.H"
 #include <cmath>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 bool Foam::sphCloudSurvey::finite(const sphParticles& P, const label i)
 {
     const point& x = P.x[i];
@@ -24,22 +28,54 @@ Foam::sphCloudSurvey::sphCloudSurvey
     const scalar densityLimit
 )
 {
-    forAll(P.x, i)
-    {
-        if (!finite(P, i))
-        {
-            if (nNonFinite++ == 0) firstNonFinite = i;
-            continue;
-        }
-        if (P.kind[i] != sphParticles::FLUID) continue;
+    // Each thread surveys one contiguous block; the blocks are combined in
+    // order, so the result does not depend on the threads' timing (and the
+    // first non-finite and worst particles are the lowest-indexed ones)
+    const label n = P.size();
+    #ifdef _OPENMP
+    const label nBlocks = omp_get_max_threads();
+    #else
+    const label nBlocks = 1;
+    #endif
+    List<sphCloudSurvey> part(nBlocks, sphCloudSurvey());
 
-        fluidMass += P.m[i];
-        const scalar dev = mag(P.rho[i]/rho0 - 1);
-        if (dev > maxDensityDeviation)
+    #pragma omp parallel for num_threads(nBlocks) schedule(static, 1)
+    for (label b = 0; b < nBlocks; ++b)
+    {
+        sphCloudSurvey& s = part[b];
+        for (label i = (n*b)/nBlocks; i < (n*(b + 1))/nBlocks; ++i)
         {
-            maxDensityDeviation = dev;
-            worst = i;
+            if (!finite(P, i))
+            {
+                if (s.nNonFinite++ == 0) s.firstNonFinite = i;
+                continue;
+            }
+            if (P.kind[i] != sphParticles::FLUID) continue;
+
+            s.fluidMass += P.m[i];
+            const scalar dev = mag(P.rho[i]/rho0 - 1);
+            if (dev > s.maxDensityDeviation)
+            {
+                s.maxDensityDeviation = dev;
+                s.worst = i;
+            }
+            if (dev > densityLimit) ++s.nOverLimit;
         }
-        if (dev > densityLimit) ++nOverLimit;
+    }
+
+    for (const sphCloudSurvey& s : part)
+    {
+        if (nNonFinite == 0 && s.nNonFinite > 0)
+        {
+            firstNonFinite = s.firstNonFinite;
+        }
+        nNonFinite += s.nNonFinite;
+        fluidMass += s.fluidMass;
+        if (s.maxDensityDeviation > maxDensityDeviation)
+        {
+            maxDensityDeviation = s.maxDensityDeviation;
+            worst = s.worst;
+        }
+        nOverLimit += s.nOverLimit;
     }
 }

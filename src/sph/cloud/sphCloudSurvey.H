@@ -39,6 +39,8 @@ struct sphCloudSurvey
     label nNonFinite = 0;
     label firstNonFinite = -1;
 
+    sphCloudSurvey() = default;
+
     sphCloudSurvey
     (
         const sphParticles& P,

@@ -31,7 +31,7 @@ Foam::label Foam::neighbourList::bytes() const
 {
     return
         nbr_.size()*sizeof(label)
-      + (start_.size() + wallStart_.size() + wetWalls_.size())*sizeof(label)
+      + (start_.size() + wallStart_.size())*sizeof(label)
       + x0_.size()*sizeof(point);
 }
 
@@ -61,14 +61,20 @@ void Foam::neighbourList::build(const sphParticles& P)
     const UList<point>& x = P.x;
     const UList<label>& kind = P.kind;
 
-    fluidCells_.build
-    (
-        x, [&kind](const label i) { return kind[i] == sphParticles::FLUID; }
-    );
-    wallCells_.build
-    (
-        x, [&kind](const label i) { return kind[i] != sphParticles::FLUID; }
-    );
+    // The two counting sorts are serial: one per thread
+    #pragma omp parallel sections
+    {
+        #pragma omp section
+        fluidCells_.build
+        (
+            x, [&kind](const label i) { return kind[i] == sphParticles::FLUID; }
+        );
+        #pragma omp section
+        wallCells_.build
+        (
+            x, [&kind](const label i) { return kind[i] != sphParticles::FLUID; }
+        );
+    }
 
     start_.setSize(n + 1);
     wallStart_.setSize(n);
@@ -126,17 +132,12 @@ void Foam::neighbourList::build(const sphParticles& P)
         wallStart_[a] += start_[a];
     }
 
-    DynamicList<label> wet;
+    x0_.setSize(n);
+    #pragma omp parallel for schedule(static)
     for (label a = 0; a < n; ++a)
     {
-        if (kind[a] != sphParticles::FLUID && start_[a + 1] > start_[a])
-        {
-            wet.append(a);
-        }
+        x0_[a] = x[a];
     }
-    wetWalls_.transfer(wet);
-
-    x0_ = x;
     ++nBuilds_;
 }
 

@@ -24,7 +24,6 @@ Description
     - a wall particle: its fluid neighbours only. Walls never interact
       with walls, and a wall particle with no fluid within R + s (a dry
       wall) has an empty list and costs nothing until the next rebuild.
-      wetWalls() lists the others.
 
     forEach*Neighbour(a, x, f) calls f(b, rab, r2) with rab = x[a] - x[b]
     for every listed b with r2 < R^2, in the order of the cell sweep.
@@ -61,9 +60,6 @@ class neighbourList
     labelList start_;
     labelList wallStart_;
     labelList nbr_;
-
-    //- Wall particles with at least one fluid particle listed
-    labelList wetWalls_;
 
     //- Positions at the last build
     List<point> x0_;
@@ -112,8 +108,6 @@ public:
 
     //- Build if not valid(P.x); returns true if it built
     bool update(const sphParticles& P);
-
-    const labelList& wetWalls() const { return wetWalls_; }
 
     label nNeighbours(const label a) const
     {

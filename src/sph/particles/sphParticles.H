@@ -77,8 +77,10 @@ public:
     template<class ListType>
     static void permute(ListType& f, const labelUList& order)
     {
-        ListType old(f);
-        forAll(order, i)
+        const ListType old(f);
+        const label n = order.size();
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
         {
             f[i] = old[order[i]];
         }

@@ -79,9 +79,11 @@ void Foam::functionObjects::cloudStatistics::sweep
     nOverLimit = survey.nOverLimit;
     nNonFinite = survey.nNonFinite;
 
-    nOutside = 0;
+    label nOut = 0;
     scalar u2 = 0;
-    forAll(P.x, i)
+    const label n = P.size();
+    #pragma omp parallel for schedule(static) reduction(max: u2) reduction(+: nOut)
+    for (label i = 0; i < n; ++i)
     {
         if (P.kind[i] != sphParticles::FLUID || !sphCloudSurvey::finite(P, i))
         {
@@ -94,8 +96,9 @@ void Foam::functionObjects::cloudStatistics::sweep
         const bool above =
             g[up] < 0 ? x[up] > bb.max()[up] : x[up] < bb.min()[up];
         if (skipUp && above) continue;
-        if (!bb.contains(x)) ++nOutside;
+        if (!bb.contains(x)) ++nOut;
     }
+    nOutside = nOut;
     maxSpeed = Foam::sqrt(u2);
 }
 
