@@ -148,7 +148,14 @@ void Foam::sphCloud::evaluate(const scalar t)
 void Foam::sphCloud::reorder()
 {
     search_->build(particles_.x);
-    const labelList& order = search_->cellOrder();
+    // 3D: Morton order of the cells (2D keeps the row order its validated
+    // results were obtained with; a row of cells fits in cache there)
+    const labelList order
+    (
+        params_.nDim == 3
+      ? search_->mortonOrder(particles_.x)
+      : search_->cellOrder()
+    );
     particles_.reorder(order);
     neighbours_->invalidate();
     if (ratesCurrent_)

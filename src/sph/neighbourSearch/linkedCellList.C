@@ -6,6 +6,9 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "linkedCellList.H"
+#include <algorithm>
+#include <cstdint>
+#include <utility>
 
 Foam::linkedCellList::linkedCellList
 (
@@ -37,6 +40,46 @@ Foam::linkedCellList::linkedCellList
 void Foam::linkedCellList::build(const UList<point>& x)
 {
     build(x, [](const label) { return true; });
+}
+
+
+namespace
+{
+    // The lowest 21 bits of v spread to every third bit
+    inline uint64_t spreadBits(uint64_t v)
+    {
+        v &= 0x1fffff;
+        v = (v | v << 32) & 0x1f00000000ffffULL;
+        v = (v | v << 16) & 0x1f0000ff0000ffULL;
+        v = (v | v << 8) & 0x100f00f00f00f00fULL;
+        v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+        v = (v | v << 2) & 0x1249249249249249ULL;
+        return v;
+    }
+}
+
+
+Foam::labelList Foam::linkedCellList::mortonOrder(const UList<point>& x) const
+{
+    const label n = x.size();
+    List<std::pair<uint64_t, label>> keys(n);
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        const Vector<label> c = cellIndex(x[i]);
+        keys[i] = std::make_pair
+        (
+            spreadBits(c.x()) | spreadBits(c.y()) << 1 | spreadBits(c.z()) << 2,
+            i
+        );
+    }
+    std::sort(keys.begin(), keys.end());
+    labelList order(n);
+    forAll(order, i)
+    {
+        order[i] = keys[i].second;
+    }
+    return order;
 }
 
 

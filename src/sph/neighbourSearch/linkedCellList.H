@@ -111,6 +111,12 @@ public:
     //- Particle indices in cell order (a permutation)
     const labelList& cellOrder() const { return order_; }
 
+    //- The particles sorted by the Morton (Z-order) key of their cell, ties
+    //  by index: cells close in space are close in the order in every
+    //  direction, where cellOrder() puts a cell's neighbours across z a
+    //  whole plane of cells away (used for 3D sorts)
+    labelList mortonOrder(const UList<point>& x) const;
+
     template<class Func>
     inline void forEachNeighbour
     (

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Class
-    Foam::sphPair
+    Foam::sphPairOf, Foam::sphPair
 
 Description
     What the per-pair policies (viscosity, density diffusion, XSPH) read of
@@ -13,6 +13,10 @@ Description
     the formulation fills once per evaluation, so no policy divides by a
     density: a division costs several multiplications, and a fluid particle
     has some 20 to 30 neighbours in 2D.
+
+    Real is the type of the pair arithmetic: double, or float with
+    pairPrecision single (positions and per-particle state stay double;
+    differences are taken in double, then rounded).
 
 \*---------------------------------------------------------------------------*/
 
@@ -24,24 +28,27 @@ Description
 namespace Foam
 {
 
-struct sphPair
+template<class Real>
+struct sphPairOf
 {
     //- Mass of b
-    scalar mb;
+    Real mb;
 
     //- Densities and their reciprocals
-    scalar rhoA;
-    scalar rhoB;
-    scalar invRhoA;
-    scalar invRhoB;
+    Real rhoA;
+    Real rhoB;
+    Real invRhoA;
+    Real invRhoB;
 
     //- x_a - x_b and its squared length
-    vector rab;
-    scalar r2;
+    Vector<Real> rab;
+    Real r2;
 
     //- (1/r) dW/dr
-    scalar F;
+    Real F;
 };
+
+typedef sphPairOf<scalar> sphPair;
 
 } // End namespace Foam
 

@@ -46,7 +46,9 @@ public:
     predictorCorrector(const dictionary& dict)
     :
         sphTimeIntegration(dict)
-    {}
+    {
+        keepPositions_ = true;
+    }
 
     virtual void advance
     (

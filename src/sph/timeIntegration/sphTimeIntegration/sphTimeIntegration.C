@@ -44,15 +44,22 @@ Foam::autoPtr<Foam::sphTimeIntegration> Foam::sphTimeIntegration::New
 void Foam::sphTimeIntegration::saveState(const sphParticles& P)
 {
     const label n = P.size();
-    x0_.setSize(n);
     U0_.setSize(n);
     rho0_.setSize(n);
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        x0_[i] = P.x[i];
         U0_[i] = P.U[i];
         rho0_[i] = P.rho[i];
+    }
+    if (keepPositions_)
+    {
+        x0_.setSize(n);
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            x0_[i] = P.x[i];
+        }
     }
 }
 

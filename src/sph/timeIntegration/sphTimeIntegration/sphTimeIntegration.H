@@ -64,10 +64,12 @@ class sphTimeIntegration
 {
 protected:
 
-    //- Start-of-step state
+    //- Start-of-step state (x0_ only for a scheme that sets
+    //  keepPositions_: symplectic advances x in place)
     pointField x0_;
     vectorField U0_;
     scalarField rho0_;
+    bool keepPositions_ = false;
 
     void saveState(const sphParticles& P);
 

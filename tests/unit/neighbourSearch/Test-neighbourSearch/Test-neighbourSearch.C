@@ -8,12 +8,14 @@ Description
     linkedCellList gives exactly the brute-force neighbour sets on random
     points in 2D and 3D, on points lying on cell edges (a lattice whose
     spacing is the cell size) and on points outside the grid box (clamped
-    into the edge cells); cellOrder() is a permutation that sorts by cell.
+    into the edge cells); cellOrder() is a permutation that sorts by cell,
+    and so is mortonOrder() (each cell's particles in one run).
 
 \*---------------------------------------------------------------------------*/
 
 #include "linkedCellList.H"
 #include "Random.H"
+#include "HashSet.H"
 #include "sphTest.H"
 #include <algorithm>
 
@@ -44,6 +46,27 @@ void compare(const pointField& x, const boundBox& bb, const scalar R, const Vect
     bool perm = order.size() == x.size();
     forAll(order, i) perm = perm && order[i] == i;
     SPH_CHECK(perm);
+
+    // mortonOrder is a permutation that keeps each cell's particles
+    // together and visits every cell once
+    const labelList morton(search.mortonOrder(x));
+    labelList sorted(morton);
+    std::sort(sorted.begin(), sorted.end());
+    bool mperm = sorted.size() == x.size();
+    forAll(sorted, i) mperm = mperm && sorted[i] == i;
+    SPH_CHECK(mperm);
+    labelHashSet seen;
+    label runs = 0;
+    forAll(morton, k)
+    {
+        const label c = search.cellLabel(search.cellIndex(x[morton[k]]));
+        if (k == 0 || c != search.cellLabel(search.cellIndex(x[morton[k - 1]])))
+        {
+            ++runs;
+            seen.insert(c);
+        }
+    }
+    SPH_CHECK(runs == seen.size());
 }
 
 

@@ -84,9 +84,10 @@ struct deltaSPH
     {}
 
     //- Contribution to drho_a/dt; rab = x_a - x_b, F: grad_a W = F rab
-    inline scalar term
+    template<class Real>
+    inline Real term
     (
-        const sphPair& q
+        const sphPairOf<Real>& q
     ) const;
 };
 

@@ -5,11 +5,16 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 \*---------------------------------------------------------------------------*/
 
-inline Foam::scalar Foam::sphDensityDiffusionModels::deltaSPH::term
+template<class Real>
+inline Real Foam::sphDensityDiffusionModels::deltaSPH::term
 (
-    const sphPair& q
+    const sphPairOf<Real>& q
 ) const
 {
     // psi . grad W = -2 (rho_b - rho_a - rhoH_ba) F, rhoH_ba = -rhoHGrad.rab
-    return -2*coeff_*(q.rhoB - q.rhoA + (rhoHGrad_ & q.rab))*q.F*q.mb*q.invRhoB;
+    const Real rhoH =
+        Real(rhoHGrad_.x())*q.rab.x() + Real(rhoHGrad_.y())*q.rab.y()
+      + Real(rhoHGrad_.z())*q.rab.z();
+    return
+        Real(-2*coeff_)*(q.rhoB - q.rhoA + rhoH)*q.F*q.mb*q.invRhoB;
 }

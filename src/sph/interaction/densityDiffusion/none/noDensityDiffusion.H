@@ -40,15 +40,18 @@ struct none
 
     none(const dictionary&, const sphParameters&) {}
 
-    inline scalar term
+    template<class Real>
+    inline Real term
     (
-        const sphPair&
-    ) const;
+        const sphPairOf<Real>&
+    ) const
+    {
+        return 0;
+    }
 };
 
 } // End namespace sphDensityDiffusionModels
 } // End namespace Foam
 
-#include "noDensityDiffusionI.H"
 
 #endif

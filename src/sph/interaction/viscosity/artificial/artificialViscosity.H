@@ -71,9 +71,10 @@ struct artificial
 
     scalar nu() const { return 0; }
 
-    inline vector accel
+    template<class Real>
+    inline Vector<Real> accel
     (
-        const sphPair& q, const vector& uab
+        const sphPairOf<Real>& q, const Vector<Real>& uab
     ) const;
 };
 

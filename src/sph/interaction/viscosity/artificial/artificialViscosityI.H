@@ -5,14 +5,17 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 \*---------------------------------------------------------------------------*/
 
-inline Foam::vector Foam::sphViscosityModels::artificial::accel
+template<class Real>
+inline Foam::Vector<Real> Foam::sphViscosityModels::artificial::accel
 (
-    const sphPair& q, const vector& uab
+    const sphPairOf<Real>& q, const Vector<Real>& uab
 ) const
 {
     // Approaching pairs only
-    const scalar ur = uab & q.rab;
-    const scalar PiAB =
-        ur < 0 ? -alphaCh_*ur/((q.r2 + eta2_)*0.5*(q.rhoA + q.rhoB)) : 0;
+    const Real ur = uab & q.rab;
+    const Real PiAB =
+        ur < 0
+      ? -Real(alphaCh_)*ur/((q.r2 + Real(eta2_))*Real(0.5)*(q.rhoA + q.rhoB))
+      : Real(0);
     return (-q.mb*PiAB*q.F)*q.rab;
 }

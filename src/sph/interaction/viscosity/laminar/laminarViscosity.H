@@ -65,9 +65,10 @@ struct laminar
 
     scalar nu() const { return nu_; }
 
-    inline vector accel
+    template<class Real>
+    inline Vector<Real> accel
     (
-        const sphPair& q, const vector& uab
+        const sphPairOf<Real>& q, const Vector<Real>& uab
     ) const;
 };
 

@@ -5,11 +5,12 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 \*---------------------------------------------------------------------------*/
 
-inline Foam::vector Foam::sphViscosityModels::laminar::accel
+template<class Real>
+inline Foam::Vector<Real> Foam::sphViscosityModels::laminar::accel
 (
-    const sphPair& q, const vector& uab
+    const sphPairOf<Real>& q, const Vector<Real>& uab
 ) const
 {
     // (mu_a + mu_b)/(rho_a rho_b) = nu (1/rho_a + 1/rho_b)
-    return (q.mb*nu_*(q.invRhoA + q.invRhoB)*q.F)*uab;
+    return (q.mb*Real(nu_)*(q.invRhoA + q.invRhoB)*q.F)*uab;
 }

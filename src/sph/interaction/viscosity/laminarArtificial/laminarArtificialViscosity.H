@@ -50,9 +50,10 @@ struct laminarArtificial
 
     scalar nu() const { return lam_.nu(); }
 
-    inline vector accel
+    template<class Real>
+    inline Vector<Real> accel
     (
-        const sphPair& q, const vector& uab
+        const sphPairOf<Real>& q, const Vector<Real>& uab
     ) const;
 };
 

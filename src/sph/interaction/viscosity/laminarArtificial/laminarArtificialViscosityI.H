@@ -5,9 +5,10 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 \*---------------------------------------------------------------------------*/
 
-inline Foam::vector Foam::sphViscosityModels::laminarArtificial::accel
+template<class Real>
+inline Foam::Vector<Real> Foam::sphViscosityModels::laminarArtificial::accel
 (
-    const sphPair& q, const vector& uab
+    const sphPairOf<Real>& q, const Vector<Real>& uab
 ) const
 {
     return lam_.accel(q, uab) + art_.accel(q, uab);

@@ -42,15 +42,18 @@ struct none
 
     scalar nu() const { return 0; }
 
-    inline vector accel
+    template<class Real>
+    inline Vector<Real> accel
     (
-        const sphPair&, const vector&
-    ) const;
+        const sphPairOf<Real>&, const Vector<Real>&
+    ) const
+    {
+        return Vector<Real>(Zero);
+    }
 };
 
 } // End namespace sphViscosityModels
 } // End namespace Foam
 
-#include "noViscosityI.H"
 
 #endif

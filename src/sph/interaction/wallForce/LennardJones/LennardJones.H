@@ -84,9 +84,11 @@ struct LennardJones
             << endl;
     }
 
-    static inline scalar ipow(scalar x, label n);
+    template<class Real>
+    static inline Real ipow(Real x, label n);
 
-    inline vector accel(const vector& rab, const scalar r2) const;
+    template<class Real>
+    inline Vector<Real> accel(const Vector<Real>& rab, const Real r2) const;
 };
 
 } // End namespace sphWallForceModels

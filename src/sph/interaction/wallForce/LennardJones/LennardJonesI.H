@@ -5,21 +5,23 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 \*---------------------------------------------------------------------------*/
 
-inline Foam::scalar Foam::sphWallForceModels::LennardJones::ipow(scalar x, label n)
+template<class Real>
+inline Real Foam::sphWallForceModels::LennardJones::ipow(Real x, label n)
 {
-    scalar v = 1;
+    Real v = 1;
     while (n--) v *= x;
     return v;
 }
 
 
-inline Foam::vector Foam::sphWallForceModels::LennardJones::accel
+template<class Real>
+inline Foam::Vector<Real> Foam::sphWallForceModels::LennardJones::accel
 (
-    const vector& rab,
-    const scalar r2
+    const Vector<Real>& rab,
+    const Real r2
 ) const
 {
-    if (r2 >= r02_ || r2 <= 0) return Zero;
-    const scalar q = r0_/Foam::sqrt(r2);
-    return (D_*(ipow(q, p1_) - ipow(q, p2_))/r2)*rab;
+    if (r2 >= Real(r02_) || r2 <= 0) return Vector<Real>(Zero);
+    const Real q = Real(r0_)/std::sqrt(r2);
+    return (Real(D_)*(ipow(q, p1_) - ipow(q, p2_))/r2)*rab;
 }

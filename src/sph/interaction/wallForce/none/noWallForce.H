@@ -41,12 +41,15 @@ struct none
 
     none(const dictionary&, const sphParameters&) {}
 
-    inline vector accel(const vector&, const scalar) const;
+    template<class Real>
+    inline Vector<Real> accel(const Vector<Real>&, const Real) const
+    {
+        return Vector<Real>(Zero);
+    }
 };
 
 } // End namespace sphWallForceModels
 } // End namespace Foam
 
-#include "noWallForceI.H"
 
 #endif

@@ -69,10 +69,11 @@ struct XSPH
     scalar epsilon() const { return epsilon_; }
 
     //- Contribution before the factor epsilon; uab = u_a - u_b
-    inline vector term
+    template<class Real>
+    inline Vector<Real> term
     (
-        const scalar mb, const scalar rhoA, const scalar rhoB,
-        const vector& uab, const scalar W
+        const Real mb, const Real rhoA, const Real rhoB,
+        const Vector<Real>& uab, const Real W
     ) const;
 };
 

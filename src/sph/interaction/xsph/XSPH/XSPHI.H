@@ -5,11 +5,12 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 \*---------------------------------------------------------------------------*/
 
-inline Foam::vector Foam::sphXsphModels::XSPH::term
+template<class Real>
+inline Foam::Vector<Real> Foam::sphXsphModels::XSPH::term
 (
-    const scalar mb, const scalar rhoA, const scalar rhoB,
-    const vector& uab, const scalar W
+    const Real mb, const Real rhoA, const Real rhoB,
+    const Vector<Real>& uab, const Real W
 ) const
 {
-    return (-2*mb*W/(rhoA + rhoB))*uab;
+    return (Real(-2)*mb*W/(rhoA + rhoB))*uab;
 }

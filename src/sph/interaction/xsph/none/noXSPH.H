@@ -42,15 +42,18 @@ struct none
 
     scalar epsilon() const { return 0; }
 
-    inline vector term
+    template<class Real>
+    inline Vector<Real> term
     (
-        const scalar, const scalar, const scalar, const vector&, const scalar
-    ) const;
+        const Real, const Real, const Real, const Vector<Real>&, const Real
+    ) const
+    {
+        return Vector<Real>(Zero);
+    }
 };
 
 } // End namespace sphXsphModels
 } // End namespace Foam
 
-#include "noXSPHI.H"
 
 #endif
