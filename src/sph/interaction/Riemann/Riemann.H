@@ -79,12 +79,25 @@ class Riemann
     //- Limiter slope (3: Zhang, Hu & Adams 2017)
     static constexpr scalar limiter_ = 3;
 
+    //- rates() in the pair arithmetic Real
+    template<class Real>
+    void ratesOf
+    (
+        const sphParticles& particles,
+        const neighbourList& nbrs,
+        const vector& g,
+        const UList<vector>& Uwall,
+        const bool wallDensity,
+        sphRates& r
+    ) const;
+
 public:
 
     TypeName("Riemann");
 
     Riemann(const dictionary& dict, const sphParameters& params)
     :
+        sphInteraction(dict),
         kernel_(params.h, params.nDim),
         viscosity_(dict, params),
         xsph_(dict, params),

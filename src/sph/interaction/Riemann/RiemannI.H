@@ -23,6 +23,45 @@ void Foam::Riemann
     sphRates& R
 ) const
 {
+    if (singlePrecision_)
+    {
+        ratesOf<float>(P, nbrs, g, Uwall, wallDensity, R);
+    }
+    else
+    {
+        ratesOf<double>(P, nbrs, g, Uwall, wallDensity, R);
+    }
+}
+
+
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+\*---------------------------------------------------------------------------*/
+
+template
+<
+    class Kernel, class Viscosity, class Xsph, class WallForce,
+    class DensityDiffusion
+>
+template<class Real>
+void Foam::Riemann
+<
+    Kernel, Viscosity, Xsph, WallForce, DensityDiffusion
+>::ratesOf
+(
+    const sphParticles& P,
+    const neighbourList& nbrs,
+    const vector& g,
+    const UList<vector>& Uwall,
+    const bool wallDensity,
+    sphRates& R
+) const
+{
+    typedef Vector<Real> vec;
+
     const label n = P.size();
     const UList<point>& x = P.x;
     const UList<vector>& U = P.U;
@@ -32,9 +71,10 @@ void Foam::Riemann
     const UList<label>& kind = P.kind;
 
     const scalar eps = xsph_.epsilon();
-    const scalar invZ = 1/impedance_;
-    const scalar betaSlope = limiter_/c0_;
-    const vector rho0g = rho0_*g;
+    const Real invZ = 1/impedance_;
+    const Real impedance = impedance_;
+    const Real betaSlope = limiter_/c0_;
+    const vec rho0g = toReal<Real>(rho0_*g);
     prepare(P);
     const UList<scalar>& invRho = invRho_;
 
@@ -50,29 +90,36 @@ void Foam::Riemann
         }
 
         const vector& ua = U[a];
-        scalar drho = 0;
-        const scalar rhoA = rho[a];
-        const scalar pA = p[a];
-        vector acc = Zero;
-        vector dx = Zero;
+        Real drho = 0;
+        const Real rhoA = rho[a];
+        const Real pA = p[a];
+        vec acc(Zero);
+        vec dx(Zero);
 
-        sphPair q;
+        sphPairOf<Real> q;
         q.rhoA = rhoA;
         q.invRhoA = invRho[a];
+
+        // The pair's own data; rab is taken in double, then rounded
+        auto setPair = [&](const label b, const vector& rab, const scalar r2)
+        {
+            q.mb = m[b];
+            q.rhoB = rho[b];
+            q.invRhoB = invRho[b];
+            q.rab = toReal<Real>(rab);
+            q.r2 = r2;
+        };
 
         // The pressure and density fluxes of one pair, from the Riemann
         // state between a and b (uab uses the real wall velocity for a
         // wall particle, not the viscous ghost); q is set
-        auto riemannFluxes = [&]
-        (
-            const label b, const scalar r, const vector& uab
-        )
+        auto riemannFluxes = [&](const label b, const Real r, const vec& uab)
         {
-            const scalar pB = p[b];
-            const scalar ur = uab & q.rab;
-            const scalar uJump = -ur/r;
-            const scalar beta = min(betaSlope*max(uJump, scalar(0)), scalar(1));
-            const scalar pStar = 0.5*(pA + pB + beta*impedance_*uJump);
+            const Real pB = p[b];
+            const Real ur = uab & q.rab;
+            const Real uJump = -ur/r;
+            const Real beta = min(betaSlope*max(uJump, Real(0)), Real(1));
+            const Real pStar = Real(0.5)*(pA + pB + beta*impedance*uJump);
 
             acc -= (2*q.mb*pStar*q.invRhoA*q.invRhoB*q.F)*q.rab;
             drho +=
@@ -85,14 +132,10 @@ void Foam::Riemann
             a, x,
             [&](const label b, const vector& rab, const scalar r2)
             {
-                const scalar r = Foam::sqrt(r2);
-                q.mb = m[b];
-                q.rhoB = rho[b];
-                q.invRhoB = invRho[b];
-                q.rab = rab;
-                q.r2 = r2;
-                q.F = kernel_.gradFactor(r);
-                const vector uab = ua - U[b];
+                setPair(b, rab, r2);
+                const Real r = std::sqrt(q.r2);
+                q.F = kernel_.template gradFactor<Real>(r);
+                const vec uab = toReal<Real>(ua - U[b]);
                 riemannFluxes(b, r, uab);
 
                 if constexpr (Viscosity::enabled)
@@ -105,7 +148,10 @@ void Foam::Riemann
                 }
                 if constexpr (Xsph::enabled)
                 {
-                    dx += xsph_.term(q.mb, rhoA, q.rhoB, uab, kernel_.W(r));
+                    dx += xsph_.term
+                    (
+                        q.mb, rhoA, q.rhoB, uab, kernel_.template W<Real>(r)
+                    );
                 }
             }
         );
@@ -115,31 +161,27 @@ void Foam::Riemann
             a, x,
             [&](const label b, const vector& rab, const scalar r2)
             {
-                const scalar r = Foam::sqrt(r2);
-                q.mb = m[b];
-                q.rhoB = rho[b];
-                q.invRhoB = invRho[b];
-                q.rab = rab;
-                q.r2 = r2;
-                q.F = kernel_.gradFactor(r);
-                riemannFluxes(b, r, ua - U[b]);
+                setPair(b, rab, r2);
+                const Real r = std::sqrt(q.r2);
+                q.F = kernel_.template gradFactor<Real>(r);
+                riemannFluxes(b, r, toReal<Real>(ua - U[b]));
 
                 if constexpr (Viscosity::enabled)
                 {
-                    acc += viscosity_.accel(q, ua - Uwall[b]);
+                    acc += viscosity_.accel(q, toReal<Real>(ua - Uwall[b]));
                 }
                 if constexpr (WallForce::enabled)
                 {
-                    acc += wallForce_.accel(rab, r2);
+                    acc += wallForce_.accel(q.rab, q.r2);
                 }
             }
         );
 
         R.drhodt[a] = drho;
-        R.dUdt[a] = acc + g;
+        R.dUdt[a] = vector(acc.x(), acc.y(), acc.z()) + g;
         if constexpr (Xsph::enabled)
         {
-            R.xsph[a] = eps*dx;
+            R.xsph[a] = eps*vector(dx.x(), dx.y(), dx.z());
         }
     }
 }

@@ -18,6 +18,16 @@ namespace Foam
 }
 
 
+Foam::sphInteraction::sphInteraction(const dictionary& dict)
+:
+    singlePrecision_
+    (
+        sphCheck::oneOf(dict, "pairPrecision", {"double", "single"}, "double")
+     == "single"
+    )
+{}
+
+
 void Foam::sphInteraction::prepare(const sphParticles& P) const
 {
     const label n = P.size();

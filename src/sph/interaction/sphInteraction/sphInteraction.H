@@ -56,6 +56,16 @@ class sphInteraction
 {
 protected:
 
+    //- pairPrecision single: the pair arithmetic in float
+    const bool singlePrecision_;
+
+    //- v rounded to the pair arithmetic type
+    template<class Real>
+    static Vector<Real> toReal(const vector& v)
+    {
+        return Vector<Real>(v.x(), v.y(), v.z());
+    }
+
     //- Per-particle 1/rho and p/rho^2 of the current evaluation
     mutable List<scalar> invRho_;
     mutable List<scalar> pOverRho2_;
@@ -119,6 +129,9 @@ public:
         const word& kernel,
         const bool haveWalls
     );
+
+    //- Reads pairPrecision (double | single) from dict
+    explicit sphInteraction(const dictionary& dict);
 
     virtual ~sphInteraction() = default;
 

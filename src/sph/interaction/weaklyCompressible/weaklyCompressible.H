@@ -57,12 +57,25 @@ class weaklyCompressible
     const WallForce wallForce_;
     const DensityDiffusion densityDiffusion_;
 
+    //- rates() in the pair arithmetic Real
+    template<class Real>
+    void ratesOf
+    (
+        const sphParticles& particles,
+        const neighbourList& nbrs,
+        const vector& g,
+        const UList<vector>& Uwall,
+        const bool wallDensity,
+        sphRates& r
+    ) const;
+
 public:
 
     TypeName("weaklyCompressible");
 
     weaklyCompressible(const dictionary& dict, const sphParameters& params)
     :
+        sphInteraction(dict),
         kernel_(params.h, params.nDim),
         viscosity_(dict, params),
         xsph_(dict, params),

@@ -23,6 +23,38 @@ void Foam::weaklyCompressible
     sphRates& R
 ) const
 {
+    if (singlePrecision_)
+    {
+        ratesOf<float>(P, nbrs, g, Uwall, wallDensity, R);
+    }
+    else
+    {
+        ratesOf<double>(P, nbrs, g, Uwall, wallDensity, R);
+    }
+}
+
+
+template
+<
+    class Kernel, class Viscosity, class Xsph, class WallForce,
+    class DensityDiffusion
+>
+template<class Real>
+void Foam::weaklyCompressible
+<
+    Kernel, Viscosity, Xsph, WallForce, DensityDiffusion
+>::ratesOf
+(
+    const sphParticles& P,
+    const neighbourList& nbrs,
+    const vector& g,
+    const UList<vector>& Uwall,
+    const bool wallDensity,
+    sphRates& R
+) const
+{
+    typedef Vector<Real> vec;
+
     const label n = P.size();
     const UList<point>& x = P.x;
     const UList<vector>& U = P.U;
@@ -47,20 +79,31 @@ void Foam::weaklyCompressible
         }
 
         const vector& ua = U[a];
-        const scalar pA = pOverRho2[a];
-        scalar drho = 0;
-        vector acc = Zero;
-        vector dx = Zero;
+        const Real pA = pOverRho2[a];
+        Real drho = 0;
+        vec acc(Zero);
+        vec dx(Zero);
 
-        sphPair q;
+        sphPairOf<Real> q;
         q.rhoA = rho[a];
         q.invRhoA = invRho[a];
 
+        // The pair's own data; rab and the velocity difference are taken
+        // in double, then rounded to Real
+        auto setPair = [&](const label b, const vector& rab, const scalar r2)
+        {
+            q.mb = m[b];
+            q.rhoB = rho[b];
+            q.invRhoB = invRho[b];
+            q.rab = toReal<Real>(rab);
+            q.r2 = r2;
+        };
+
         // The pressure gradient and continuity terms of pair a-b; q is set
-        auto pressureAndContinuity = [&](const label b, const vector& uab)
+        auto pressureAndContinuity = [&](const label b, const vec& uab)
         {
             drho += q.mb*(uab & q.rab)*q.F;
-            acc -= (q.mb*(pA + pOverRho2[b])*q.F)*q.rab;
+            acc -= (q.mb*(pA + Real(pOverRho2[b]))*q.F)*q.rab;
         };
 
         // Fluid neighbours: every term
@@ -69,14 +112,10 @@ void Foam::weaklyCompressible
             a, x,
             [&](const label b, const vector& rab, const scalar r2)
             {
-                const scalar r = Foam::sqrt(r2);
-                q.mb = m[b];
-                q.rhoB = rho[b];
-                q.invRhoB = invRho[b];
-                q.rab = rab;
-                q.r2 = r2;
-                q.F = kernel_.gradFactor(r);
-                const vector uab = ua - U[b];
+                setPair(b, rab, r2);
+                const Real r = std::sqrt(q.r2);
+                q.F = kernel_.template gradFactor<Real>(r);
+                const vec uab = toReal<Real>(ua - U[b]);
                 pressureAndContinuity(b, uab);
 
                 if constexpr (Viscosity::enabled)
@@ -89,7 +128,11 @@ void Foam::weaklyCompressible
                 }
                 if constexpr (Xsph::enabled)
                 {
-                    dx += xsph_.term(q.mb, q.rhoA, q.rhoB, uab, kernel_.W(r));
+                    dx += xsph_.term
+                    (
+                        q.mb, q.rhoA, q.rhoB, uab,
+                        kernel_.template W<Real>(r)
+                    );
                 }
             }
         );
@@ -101,30 +144,26 @@ void Foam::weaklyCompressible
             a, x,
             [&](const label b, const vector& rab, const scalar r2)
             {
-                q.mb = m[b];
-                q.rhoB = rho[b];
-                q.invRhoB = invRho[b];
-                q.rab = rab;
-                q.r2 = r2;
-                q.F = kernel_.gradFactor(Foam::sqrt(r2));
-                pressureAndContinuity(b, ua - U[b]);
+                setPair(b, rab, r2);
+                q.F = kernel_.template gradFactor<Real>(std::sqrt(q.r2));
+                pressureAndContinuity(b, toReal<Real>(ua - U[b]));
 
                 if constexpr (Viscosity::enabled)
                 {
-                    acc += viscosity_.accel(q, ua - Uwall[b]);
+                    acc += viscosity_.accel(q, toReal<Real>(ua - Uwall[b]));
                 }
                 if constexpr (WallForce::enabled)
                 {
-                    acc += wallForce_.accel(rab, r2);
+                    acc += wallForce_.accel(q.rab, q.r2);
                 }
             }
         );
 
         R.drhodt[a] = drho;
-        R.dUdt[a] = acc + g;
+        R.dUdt[a] = vector(acc.x(), acc.y(), acc.z()) + g;
         if constexpr (Xsph::enabled)
         {
-            R.xsph[a] = eps*dx;
+            R.xsph[a] = eps*vector(dx.x(), dx.y(), dx.z());
         }
     }
 }

@@ -52,18 +52,22 @@ struct cubicSpline
         return nDim == 1 ? 2.0/3.0 : nDim == 2 ? 10.0/(7.0*pi) : 1.0/pi;
     }
 
-    static inline scalar w(const scalar s)
+    // Templates on the arithmetic type (double, or float for single
+    // precision pair loops)
+    template<class Real>
+    static inline Real w(const Real s)
     {
-        if (s < 1) return 1 - 1.5*s*s + 0.75*s*s*s;
-        if (s < 2) { const scalar t = 2 - s; return 0.25*t*t*t; }
+        if (s < 1) return 1 - Real(1.5)*s*s + Real(0.75)*s*s*s;
+        if (s < 2) { const Real t = 2 - s; return Real(0.25)*t*t*t; }
         return 0;
     }
 
     //- dw/ds
-    static inline scalar dw(const scalar s)
+    template<class Real>
+    static inline Real dw(const Real s)
     {
-        if (s < 1) return s*(-3 + 2.25*s);
-        if (s < 2) { const scalar t = 2 - s; return -0.75*t*t; }
+        if (s < 1) return s*(-3 + Real(2.25)*s);
+        if (s < 2) { const Real t = 2 - s; return Real(-0.75)*t*t; }
         return 0;
     }
 };

@@ -49,24 +49,30 @@ struct quinticSpline
              : nDim == 2 ? 7.0/(478.0*pi) : 1.0/(120.0*pi);
     }
 
-    static inline scalar p5(const scalar t) { const scalar t2 = t*t; return t2*t2*t; }
-    static inline scalar p4(const scalar t) { const scalar t2 = t*t; return t2*t2; }
+    // Templates on the arithmetic type (double, or float for single
+    // precision pair loops); the integer literals are exact in either
+    template<class Real>
+    static inline Real p5(const Real t) { const Real t2 = t*t; return t2*t2*t; }
+    template<class Real>
+    static inline Real p4(const Real t) { const Real t2 = t*t; return t2*t2; }
 
-    static inline scalar w(const scalar s)
+    template<class Real>
+    static inline Real w(const Real s)
     {
         if (s >= 3) return 0;
-        scalar v = p5(3 - s);
-        if (s < 2) v -= 6*p5(2 - s);
-        if (s < 1) v += 15*p5(1 - s);
+        Real v = p5<Real>(3 - s);
+        if (s < 2) v -= 6*p5<Real>(2 - s);
+        if (s < 1) v += 15*p5<Real>(1 - s);
         return v;
     }
 
-    static inline scalar dw(const scalar s)
+    template<class Real>
+    static inline Real dw(const Real s)
     {
         if (s >= 3) return 0;
-        scalar v = -5*p4(3 - s);
-        if (s < 2) v += 30*p4(2 - s);
-        if (s < 1) v -= 75*p4(1 - s);
+        Real v = -5*p4<Real>(3 - s);
+        if (s < 2) v += 30*p4<Real>(2 - s);
+        if (s < 1) v -= 75*p4<Real>(1 - s);
         return v;
     }
 };

@@ -22,6 +22,7 @@ Description
 #define kernelEvaluator_H
 
 #include "vector.H"
+#include <type_traits>
 
 namespace Foam
 {
@@ -53,20 +54,35 @@ public:
     //- Support radius
     scalar radius() const { return radius_; }
 
-    inline scalar W(const scalar r) const
+    //- W, dW/dr and (1/r) dW/dr in the arithmetic type Real, given
+    //  explicitly (W<float>(r)): Real is not deduced, so W(0) is the double
+    //  overload below
+    template<class Real>
+    inline Real W(const typename std::common_type<Real>::type r) const
     {
-        return factorW_*Shape::w(r*invH_);
+        return Real(factorW_)*Shape::w(r*Real(invH_));
     }
 
-    inline scalar dWdr(const scalar r) const
+    template<class Real>
+    inline Real dWdr(const typename std::common_type<Real>::type r) const
     {
-        return factorGrad_*Shape::dw(r*invH_);
+        return Real(factorGrad_)*Shape::dw(r*Real(invH_));
     }
+
+    template<class Real>
+    inline Real gradFactor(const typename std::common_type<Real>::type r) const
+    {
+        return r > 0 ? dWdr<Real>(r)/r : Real(0);
+    }
+
+    inline scalar W(const scalar r) const { return W<scalar>(r); }
+
+    inline scalar dWdr(const scalar r) const { return dWdr<scalar>(r); }
 
     //- (1/r) dW/dr, finite at r -> 0 for every shape used here
     inline scalar gradFactor(const scalar r) const
     {
-        return r > VSMALL ? dWdr(r)/r : 0;
+        return r > VSMALL ? dWdr<scalar>(r)/r : 0;
     }
 
     //- grad_a W(x_a - x_b)

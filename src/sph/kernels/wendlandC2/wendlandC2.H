@@ -47,18 +47,22 @@ struct wendlandC2
         return nDim == 2 ? 7.0/(4.0*pi) : nDim == 3 ? 21.0/(16.0*pi) : 0;
     }
 
-    static inline scalar w(const scalar s)
+    // Templates on the arithmetic type (double, or float for single
+    // precision pair loops)
+    template<class Real>
+    static inline Real w(const Real s)
     {
         if (s >= 2) return 0;
-        const scalar t = 1 - 0.5*s;
-        const scalar t2 = t*t;
+        const Real t = 1 - Real(0.5)*s;
+        const Real t2 = t*t;
         return t2*t2*(2*s + 1);
     }
 
-    static inline scalar dw(const scalar s)
+    template<class Real>
+    static inline Real dw(const Real s)
     {
         if (s >= 2) return 0;
-        const scalar t = 1 - 0.5*s;
+        const Real t = 1 - Real(0.5)*s;
         return -5*s*t*t*t;
     }
 };

@@ -21,7 +21,8 @@ Description
     alpha 0.1, epsilon 0.3, delta 0.1, c0 20 m/s.
 
     A value passes when it is within 1e-11 of the reference, relative to
-    the largest magnitude of that quantity in the scene. The program also
+    the largest magnitude of that quantity in the scene; with pairPrecision
+    single, within 2e-5 (and above 1e-9: it is computed in float). The program also
     checks that it can fail: a pressure changed by one part in 10^6 must
     be detected in every combination, and any two combinations that differ
     in one model only must give different rates (so every term acts in the
@@ -56,6 +57,9 @@ const scalar rho0 = 1000;
 const scalar c0 = 20;
 const vector g(0, -9.81, 0);
 const scalar relTol = 1e-11;
+
+// pairPrecision single against the double reference
+const scalar singleTol = 2e-5;
 
 // Fixed pseudo-random sequence in [-1, 1] (64-bit LCG, Knuth's MMIX)
 struct jitter
@@ -202,7 +206,8 @@ label compare
 (
     const List<FixedList<scalar, 7>>& a,
     const List<FixedList<scalar, 7>>& ref,
-    scalar& worst
+    scalar& worst,
+    const scalar tol = relTol
 )
 {
     worst = 0;
@@ -216,7 +221,7 @@ label compare
         {
             const scalar dev = mag(a[i][k] - ref[i][k])/scale;
             worst = max(worst, dev);
-            if (!(dev <= relTol)) ++bad;
+            if (!(dev <= tol)) ++bad;
         }
     }
     return bad;
@@ -285,6 +290,7 @@ int main(int argc, char* argv[])
     const wordList keys(sphInteraction::dictionaryConstructorTablePtr_->sortedToc());
     List<List<FixedList<scalar, 7>>> all(keys.size());
     label nWritten = 0;
+    scalar worstSingle = 0;
     forAll(keys, ki)
     {
         const word& key = keys[ki];
@@ -319,6 +325,29 @@ int main(int argc, char* argv[])
                 << worst << " (tol " << relTol << ')' << endl;
         }
         SPH_CHECK(bad == 0);
+
+        // pairPrecision single: within float round-off of the double
+        // reference (the scene's pair sums cancel to about 1e-3 of their
+        // terms), and really computed in float
+        {
+            dictionary dictSingle(dict);
+            dictSingle.add("pairPrecision", "single");
+            autoPtr<sphInteraction> Is
+            (
+                sphInteraction::New(dictSingle, params, w[1], true)
+            );
+            scalar worstS = 0;
+            const label badS =
+                compare(columns(evaluate(*Is, P)), ref, worstS, singleTol);
+            if (badS || worstS < 1e-9)
+            {
+                Info<< "    " << key << " in single precision: " << badS
+                    << " values off, worst " << worstS << " (tol "
+                    << singleTol << ", and above 1e-9)" << endl;
+            }
+            SPH_CHECK(badS == 0 && worstS > 1e-9);
+            worstSingle = max(worstSingle, worstS);
+        }
 
         // It can fail: the perturbed pressure is seen
         scalar worstP = 0;
@@ -399,5 +428,8 @@ int main(int argc, char* argv[])
     SPH_CHECK(nData == keys.size());
 
     Info<< keys.size() << " combinations compared with " << dir << endl;
+    Info<< "pairPrecision single: worst deviation from the double reference "
+        << worstSingle << " of the largest magnitude (tol " << singleTol
+        << ')' << endl;
     return sphTest::summary("Test-sphInteraction");
 }
