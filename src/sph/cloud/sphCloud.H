@@ -69,6 +69,7 @@ Usage
         fluid/source           | setFieldsDict, regions or alpha                  | no       | setFieldsDict
         reorderInterval        | Steps between sorts by cell, 1 to 100000         | no       | 20
         neighbourSkin          | Skin of the neighbour lists / h, 0 to 2          | no       | 0.3
+        pairPrecision          | Pair arithmetic: double or single (sphInteraction) | no     | double
         maxDensityVariation    | Divergence stop on abs(rho/rho0 - 1), 1e-3 to 10 | no       | 0.2
         maxParticles           | Refuse a case estimated larger                   | no       | none
         timeStep/acousticCoeff | Ca of the acoustic limit, 1e-3 to 1              | no       | 0.25

@@ -31,6 +31,7 @@ Usage
         XSPH        { epsilon 0.03; }
         wallForce   LennardJones;
         densityDiffusion deltaSPH;     // default none
+        pairPrecision    double;       // double | single: pair arithmetic
     \endverbatim
 
 SourceFiles
