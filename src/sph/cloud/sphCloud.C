@@ -91,7 +91,7 @@ void Foam::sphCloud::readResolution()
     viscousCoeff_ = sphCheck::inRange<scalar>(ts, "viscousCoeff", 1e-3, 1, 0.125);
     advectionCoeff_ =
         sphCheck::inRange<scalar>(ts, "advectionCoeff", 0, 1, 0);
-    maxAdvectionSteps_ =
+    maxAcousticSubSteps_ =
         sphCheck::inRange<label>(ts, "maxAcousticSubSteps", 1, 100000, 1000);
 }
 
@@ -381,10 +381,8 @@ Foam::scalar Foam::sphCloud::advectionDeltaT()
     const scalar h = params_.h;
     const scalar uMax =
         max(Foam::sqrt(u2Max), Foam::sqrt(h*Foam::sqrt(f2Max)));
-    return
-        uMax > 0
-      ? max(advectionCoeff_*h/uMax, dtAcoustic)
-      : maxAdvectionSteps_*dtAcoustic;
+    const scalar dtMax = maxAcousticSubSteps_*dtAcoustic;
+    return uMax > 0 ? min(max(advectionCoeff_*h/uMax, dtAcoustic), dtMax) : dtMax;
 }
 
 
@@ -392,7 +390,7 @@ Foam::scalar Foam::sphCloud::maxDeltaT()
 {
     return
         advectionCoeff_ > 0
-      ? min(advectionDeltaT(), maxAdvectionSteps_*acousticDeltaT(time().value()))
+      ? advectionDeltaT()
       : acousticDeltaT(time().value());
 }
 

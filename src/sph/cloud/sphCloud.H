@@ -148,7 +148,7 @@ class sphCloud
     scalar forceCoeff_;
     scalar viscousCoeff_;
     scalar advectionCoeff_;
-    label maxAdvectionSteps_;
+    label maxAcousticSubSteps_;
     scalar maxDensityVariation_;
 
     // Private Member Functions
@@ -174,7 +174,8 @@ class sphCloud
         //  (evaluated at time t first if the rates are not current)
         scalar acousticDeltaT(const scalar t);
 
-        //- The advection limit: advectionCoeff h over the fastest speed
+        //- The advection limit: advectionCoeff h over the fastest speed,
+        //  within one to maxAcousticSubSteps acoustic steps
         scalar advectionDeltaT();
 
         //- One integrator step from t0 to t0 + dt, with the divergence check

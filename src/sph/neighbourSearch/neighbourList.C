@@ -27,15 +27,6 @@ Foam::neighbourList::neighbourList
 {}
 
 
-Foam::label Foam::neighbourList::bytes() const
-{
-    return
-        nbr_.size()*sizeof(label)
-      + (start_.size() + wallStart_.size())*sizeof(label)
-      + x0_.size()*sizeof(point);
-}
-
-
 bool Foam::neighbourList::valid(const UList<point>& x) const
 {
     if (x0_.size() != x.size())
@@ -84,7 +75,7 @@ void Foam::neighbourList::build(const sphParticles& P)
     // peak memory the lists take)
     auto sweep = [&](const label a, auto&& add)
     {
-        label nFluid = 0, nAll = 0;
+        label nAll = 0;
         fluidCells_.forEachNear
         (
             x[a], x,
@@ -93,7 +84,7 @@ void Foam::neighbourList::build(const sphParticles& P)
                 if (b != a) add(nAll++, b);
             }
         );
-        nFluid = nAll;
+        const label nFluid = nAll;
         if (kind[a] == sphParticles::FLUID)
         {
             wallCells_.forEachNear

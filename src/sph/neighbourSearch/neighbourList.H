@@ -25,8 +25,9 @@ Description
       with walls, and a wall particle with no fluid within R + s (a dry
       wall) has an empty list and costs nothing until the next rebuild.
 
-    forEach*Neighbour(a, x, f) calls f(b, rab, r2) with rab = x[a] - x[b]
-    for every listed b with r2 < R^2, in the order of the cell sweep.
+    forEachFluidNeighbour(a, x, f) and forEachWallNeighbour(a, x, f) call
+    f(b, rab, r2) with rab = x[a] - x[b] for every listed b with r2 < R^2,
+    in the order of the cell sweep.
 
 SourceFiles
     neighbourList.C
@@ -90,12 +91,6 @@ public:
     //- Builds since construction
     label nBuilds() const { return nBuilds_; }
 
-    //- Listed pairs (each particle's entries, summed)
-    label nEntries() const { return nbr_.size(); }
-
-    //- Bytes the lists hold now
-    label bytes() const;
-
     //- True when the lists still hold every pair within the radius at
     //  positions x: built for as many particles, none moved half the skin
     bool valid(const UList<point>& x) const;
@@ -108,21 +103,6 @@ public:
 
     //- Build if not valid(P.x); returns true if it built
     bool update(const sphParticles& P);
-
-    label nNeighbours(const label a) const
-    {
-        return start_[a + 1] - start_[a];
-    }
-
-    //- Every listed neighbour within the radius
-    template<class Func>
-    inline void forEachNeighbour
-    (
-        const label a, const UList<point>& x, Func&& f
-    ) const
-    {
-        forEachIn(start_[a], start_[a + 1], a, x, f);
-    }
 
     //- Fluid neighbours (of a fluid or a wall particle)
     template<class Func>

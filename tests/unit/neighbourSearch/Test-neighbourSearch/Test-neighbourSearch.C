@@ -10,10 +10,14 @@ Description
     spacing is the cell size) and on points outside the grid box (clamped
     into the edge cells); cellOrder() is a permutation that sorts by cell,
     and so is mortonOrder() (each cell's particles in one run).
+    neighbourList gives the brute-force sets split into fluid and wall
+    neighbours (walls list fluid only), stays exact and valid after moves
+    below half its skin, and rebuilds after a larger one.
 
 \*---------------------------------------------------------------------------*/
 
 #include "linkedCellList.H"
+#include "neighbourList.H"
 #include "Random.H"
 #include "HashSet.H"
 #include "sphTest.H"
@@ -70,6 +74,77 @@ void compare(const pointField& x, const boundBox& bb, const scalar R, const Vect
 }
 
 
+// neighbourList against brute force: a fluid particle's fluid neighbours
+// and wall neighbours, a wall particle's fluid neighbours only (none for a
+// dry wall), every one within R; still exact after moves below half the
+// skin without a rebuild, and no longer valid after a larger one
+label listMismatches(const sphParticles& P, const neighbourList& nbrs, const scalar R)
+{
+    label bad = 0;
+    forAll(P.x, a)
+    {
+        labelList fluid, wall;
+        nbrs.forEachFluidNeighbour
+        (
+            a, P.x, [&](const label b, const vector&, const scalar) { fluid.append(b); }
+        );
+        nbrs.forEachWallNeighbour
+        (
+            a, P.x, [&](const label b, const vector&, const scalar) { wall.append(b); }
+        );
+        labelList fluidRef, wallRef;
+        for (const label b : linkedCellList::bruteForce(a, P.x, R))
+        {
+            if (P.isFluid(b)) fluidRef.append(b);
+            else if (P.isFluid(a)) wallRef.append(b);
+        }
+        std::sort(fluid.begin(), fluid.end());
+        std::sort(wall.begin(), wall.end());
+        std::sort(fluidRef.begin(), fluidRef.end());
+        std::sort(wallRef.begin(), wallRef.end());
+        if (fluid != fluidRef || wall != wallRef) ++bad;
+    }
+    return bad;
+}
+
+
+void checkNeighbourList(const pointField& x, const boundBox& bb, const scalar R, const Vector<label>& active, Random& rnd)
+{
+    // Walls: the points below y = 0.15 and a far corner that stays dry
+    sphParticles P;
+    forAll(x, i)
+    {
+        const bool wall = x[i].y() < 0.15 || (x[i].x() > 0.9 && x[i].y() > 0.6);
+        P.append(x[i], Zero, 1000, 1, wall ? sphParticles::WALL : sphParticles::FLUID, wall ? 0 : -1);
+    }
+    const scalar skin = 0.2*R;
+    neighbourList nbrs(bb, R, skin, active);
+    nbrs.build(P);
+    SPH_CHECK(listMismatches(P, nbrs, R) == 0);
+    SPH_CHECK(nbrs.valid(P.x));
+
+    // Fluid moved by less than half the skin: valid, still exact
+    const label dim = active.z() > 0 ? 3 : 2;
+    forAll(P.x, i)
+    {
+        if (!P.isFluid(i)) continue;
+        vector d(rnd.sample01<scalar>() - 0.5, rnd.sample01<scalar>() - 0.5, dim == 3 ? rnd.sample01<scalar>() - 0.5 : 0);
+        P.x[i] += (0.45*skin/max(mag(d), SMALL))*d;
+    }
+    SPH_CHECK(nbrs.valid(P.x));
+    SPH_CHECK(listMismatches(P, nbrs, R) == 0);
+    SPH_CHECK(nbrs.update(P) == false && nbrs.nBuilds() == 1);
+
+    // One particle moved by more than half the skin: a rebuild
+    label f = 0;
+    while (!P.isFluid(f)) ++f;
+    P.x[f] += vector(0.6*skin, 0, 0);
+    SPH_CHECK(!nbrs.valid(P.x));
+    SPH_CHECK(nbrs.update(P) && nbrs.nBuilds() == 2);
+    SPH_CHECK(listMismatches(P, nbrs, R) == 0);
+}
+
+
 int main()
 {
     Random rnd(1234);
@@ -88,6 +163,7 @@ int main()
                       nDim == 3 ? rnd.sample01<scalar>()*0.5 : 0.005);
         }
         compare(x, bb, R, active);
+        checkNeighbourList(x, bb, R, active, rnd);
 
         // Points exactly on cell edges
         DynamicList<point> lattice;
