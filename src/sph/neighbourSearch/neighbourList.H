@@ -13,9 +13,9 @@ Description
     found once by two cell lists (fluid and wall particles kept apart) and
     reused while no particle has moved more than half the skin since (two
     particles then cannot have closed the skin between them). A rebuild
-    costs about one cell-list sweep; an evaluation reads only the lists,
-    which hold far fewer candidates than the 9 (2D) or 27 (3D) cells:
-    (R + s)^2/(9 R^2) of them in 2D.
+    costs two cell-list sweeps (count, fill); an evaluation reads only the
+    lists, which hold fewer candidates than the 9 (2D) or 27 (3D) cells of
+    width R: pi (R + s)^2/(9 R^2) of them in 2D, 0.46 at s = 0.3 h.
 
     What each particle holds, which is what the physics needs:
     - a fluid particle: its fluid neighbours, then its wall neighbours
