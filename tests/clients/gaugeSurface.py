@@ -16,8 +16,11 @@ and damBreak.csv's kernel-sum column height at the left wall likewise.
     gaugeSurface.py waveGauges.csv damBreak.csv dx a [tol]
 """
 import math
+import os
 import re
 import sys
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from stillTank import read  # the function objects' CSV: header, names, rows
 
 XC, YC, R = 0.4, -1.6, 2.0
 
@@ -37,23 +40,11 @@ def flat(x, dx):
                    if 0 <= x + j*dx < 0.8)) == 1
 
 
-def rows(csv):
-    header, names, data = [], None, []
-    for line in open(csv):
-        if line.startswith('#'):
-            header.append(line)
-        elif names is None:
-            names = line.strip().split(',')
-        else:
-            data.append([float(v) for v in line.split(',')])
-    return header, names, data
-
-
 def main(argv):
     gcsv, dcsv = argv[1], argv[2]
     dx, a = float(argv[3]), float(argv[4])
     tol = float(argv[5]) if len(argv) > 5 else 0.05
-    header, names, data = rows(gcsv)
+    header, names, data = read(gcsv)
     xs = [float(m.group(1)) for m in
           (re.search(r'eta_\d+ at \(([^ ]+) ', l) for l in header) if m]
     first = data[0]
@@ -70,7 +61,7 @@ def main(argv):
         if flat(x, dx):
             worst = max(worst, abs(errS))
         ok = ok and good
-    _, dn, dd = rows(dcsv)
+    _, dn, dd = read(dcsv)
     r = dd[0]
     top = r[dn.index('H_2a')]*2*a
     topHighest = r[dn.index('H_2a_highest')]*2*a

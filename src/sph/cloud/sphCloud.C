@@ -326,23 +326,25 @@ Foam::sphCloud::~sphCloud()
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::sphCloud::acousticDeltaT(const scalar t)
+Foam::Pair<Foam::scalar> Foam::sphCloud::stepLimits(const scalar t)
 {
     if (!ratesCurrent_)
     {
         evaluate(t);
     }
 
+    // One sweep for both limits
     const label n = particles_.size();
     const UList<label>& kind = particles_.kind;
-    scalar rhoMax = 0, f2Max = 0;
-    #pragma omp parallel for schedule(static) reduction(max: rhoMax, f2Max)
+    scalar rhoMax = 0, f2Max = 0, u2Max = 0;
+    #pragma omp parallel for schedule(static) reduction(max: rhoMax, f2Max, u2Max)
     for (label i = 0; i < n; ++i)
     {
         if (kind[i] == sphParticles::FLUID)
         {
             rhoMax = max(rhoMax, particles_.rho[i]);
             f2Max = max(f2Max, magSqr(rates_.dUdt[i]));
+            u2Max = max(u2Max, magSqr(particles_.U[i]));
         }
     }
 
@@ -356,42 +358,23 @@ Foam::scalar Foam::sphCloud::acousticDeltaT(const scalar t)
     {
         dt = min(dt, viscousCoeff_*h*h/interaction_->nu());
     }
-    return dt;
-}
-
-
-Foam::scalar Foam::sphCloud::advectionDeltaT()
-{
-    const scalar dtAcoustic = acousticDeltaT(time().value());
 
     // The fastest particle, or the speed its acceleration gives it over
     // h (a column at rest has none): it crosses advectionCoeff h
-    const label n = particles_.size();
-    const UList<label>& kind = particles_.kind;
-    scalar u2Max = 0, f2Max = 0;
-    #pragma omp parallel for schedule(static) reduction(max: u2Max, f2Max)
-    for (label i = 0; i < n; ++i)
-    {
-        if (kind[i] == sphParticles::FLUID)
-        {
-            u2Max = max(u2Max, magSqr(particles_.U[i]));
-            f2Max = max(f2Max, magSqr(rates_.dUdt[i]));
-        }
-    }
-    const scalar h = params_.h;
     const scalar uMax =
         max(Foam::sqrt(u2Max), Foam::sqrt(h*Foam::sqrt(f2Max)));
-    const scalar dtMax = maxAcousticSubSteps_*dtAcoustic;
-    return uMax > 0 ? min(max(advectionCoeff_*h/uMax, dtAcoustic), dtMax) : dtMax;
+    const scalar dtMax = maxAcousticSubSteps_*dt;
+    const scalar dtAdvection =
+        uMax > 0 ? min(max(advectionCoeff_*h/uMax, dt), dtMax) : dtMax;
+
+    return Pair<scalar>(dt, dtAdvection);
 }
 
 
 Foam::scalar Foam::sphCloud::maxDeltaT()
 {
-    return
-        advectionCoeff_ > 0
-      ? advectionDeltaT()
-      : acousticDeltaT(time().value());
+    const Pair<scalar> limits(stepLimits(time().value()));
+    return advectionCoeff_ > 0 ? limits.second() : limits.first();
 }
 
 
@@ -447,7 +430,7 @@ void Foam::sphCloud::evolve()
         while (t1 - t > 1e-9*(t1 - t0))
         {
             const scalar left = t1 - t;
-            const scalar n = std::ceil(left/acousticDeltaT(t) - 1e-9);
+            const scalar n = std::ceil(left/stepLimits(t).first() - 1e-9);
             const scalar dt = n > 1 ? left/n : left;
             acousticStep(t, dt);
             t += dt;

@@ -92,6 +92,7 @@ SourceFiles
 #define sphCloud_H
 
 #include "cloud.H"
+#include "Pair.H"
 #include "fvMesh.H"
 #include "IOdictionary.H"
 #include "sphParticles.H"
@@ -170,13 +171,12 @@ class sphCloud
         //  the rates
         void evaluate(const scalar t);
 
-        //- The acoustic, force and viscous limit at the current state
-        //  (evaluated at time t first if the rates are not current)
-        scalar acousticDeltaT(const scalar t);
-
-        //- The advection limit: advectionCoeff h over the fastest speed,
-        //  within one to maxAcousticSubSteps acoustic steps
-        scalar advectionDeltaT();
+        //- The time-step limits of the current state (evaluated at time t
+        //  first if the rates are not current): first the acoustic, force
+        //  and viscous limit (eq. 10), second the advection limit,
+        //  advectionCoeff h over the fastest speed, within one to
+        //  maxAcousticSubSteps acoustic limits
+        Pair<scalar> stepLimits(const scalar t);
 
         //- One integrator step from t0 to t0 + dt, with the divergence check
         void acousticStep(const scalar t0, const scalar dt);

@@ -18,7 +18,6 @@ Foam::neighbourList::neighbourList
     const Vector<label>& active
 )
 :
-    radius_(radius),
     radius2_(radius*radius),
     skin_(skin),
     fluidCells_(bb, radius + skin, active),

@@ -45,8 +45,7 @@ namespace Foam
 
 class neighbourList
 {
-    //- Interaction radius and its square
-    scalar radius_;
+    //- Square of the interaction radius
     scalar radius2_;
 
     //- Extra reach of the lists
@@ -84,9 +83,6 @@ public:
         const scalar skin,
         const Vector<label>& active
     );
-
-    scalar radius() const { return radius_; }
-    scalar skin() const { return skin_; }
 
     //- Builds since construction
     label nBuilds() const { return nBuilds_; }

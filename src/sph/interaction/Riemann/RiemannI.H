@@ -67,7 +67,6 @@ void Foam::Riemann
     const UList<vector>& U = P.U;
     const UList<scalar>& rho = P.rho;
     const UList<scalar>& p = P.p;
-    const UList<scalar>& m = P.m;
     const UList<label>& kind = P.kind;
 
     const scalar eps = xsph_.epsilon();
@@ -83,9 +82,7 @@ void Foam::Riemann
     {
         if (kind[a] != sphParticles::FLUID)
         {
-            R.drhodt[a] =
-                wallDensity ? wallDensityRate(a, P, nbrs, kernel_) : 0;
-            R.dUdt[a] = Zero;
+            wallParticleRates(a, P, nbrs, kernel_, wallDensity, R);
             continue;
         }
 
@@ -99,16 +96,6 @@ void Foam::Riemann
         sphPairOf<Real> q;
         q.rhoA = rhoA;
         q.invRhoA = invRho[a];
-
-        // The pair's own data; rab is taken in double, then rounded
-        auto setPair = [&](const label b, const vector& rab, const scalar r2)
-        {
-            q.mb = m[b];
-            q.rhoB = rho[b];
-            q.invRhoB = invRho[b];
-            q.rab = toReal<Real>(rab);
-            q.r2 = r2;
-        };
 
         // The pressure and density fluxes of one pair, from the Riemann
         // state between a and b (uab uses the real wall velocity for a
@@ -132,7 +119,7 @@ void Foam::Riemann
             a, x,
             [&](const label b, const vector& rab, const scalar r2)
             {
-                setPair(b, rab, r2);
+                setNeighbour(q, P, b, rab, r2);
                 const Real r = std::sqrt(q.r2);
                 q.F = kernel_.template gradFactor<Real>(r);
                 const vec uab = toReal<Real>(ua - U[b]);
@@ -161,7 +148,7 @@ void Foam::Riemann
             a, x,
             [&](const label b, const vector& rab, const scalar r2)
             {
-                setPair(b, rab, r2);
+                setNeighbour(q, P, b, rab, r2);
                 const Real r = std::sqrt(q.r2);
                 q.F = kernel_.template gradFactor<Real>(r);
                 riemannFluxes(b, r, toReal<Real>(ua - U[b]));
@@ -177,11 +164,6 @@ void Foam::Riemann
             }
         );
 
-        R.drhodt[a] = drho;
-        R.dUdt[a] = vector(acc.x(), acc.y(), acc.z()) + g;
-        if constexpr (Xsph::enabled)
-        {
-            R.xsph[a] = eps*vector(dx.x(), dx.y(), dx.z());
-        }
+        storeRates<Xsph::enabled>(a, drho, acc, dx, g, eps, R);
     }
 }

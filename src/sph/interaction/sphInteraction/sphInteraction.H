@@ -74,6 +74,65 @@ protected:
     //- Fill invRho_ and pOverRho2_ from the particles
     void prepare(const sphParticles& P) const;
 
+    // What every formulation's pair loop shares
+
+        //- A wall particle's rates: the dynamic walls' continuity rate (or
+        //  none), no acceleration
+        template<class Kernel>
+        static void wallParticleRates
+        (
+            const label a,
+            const sphParticles& P,
+            const neighbourList& nbrs,
+            const kernelEvaluator<Kernel>& kernel,
+            const bool wallDensity,
+            sphRates& R
+        )
+        {
+            R.drhodt[a] = wallDensity ? wallDensityRate(a, P, nbrs, kernel) : 0;
+            R.dUdt[a] = Zero;
+        }
+
+        //- Neighbour b's part of pair q (rab and r2 in double, rounded)
+        template<class Real>
+        void setNeighbour
+        (
+            sphPairOf<Real>& q,
+            const sphParticles& P,
+            const label b,
+            const vector& rab,
+            const scalar r2
+        ) const
+        {
+            q.mb = P.m[b];
+            q.rhoB = P.rho[b];
+            q.invRhoB = invRho_[b];
+            q.rab = toReal<Real>(rab);
+            q.r2 = r2;
+        }
+
+        //- Store fluid particle a's sums: drho/dt, dU/dt (with g) and,
+        //  with XSPH, eps times its sum
+        template<bool WithXsph, class Real>
+        static void storeRates
+        (
+            const label a,
+            const Real drho,
+            const Vector<Real>& acc,
+            const Vector<Real>& dx,
+            const vector& g,
+            const scalar eps,
+            sphRates& R
+        )
+        {
+            R.drhodt[a] = drho;
+            R.dUdt[a] = vector(acc.x(), acc.y(), acc.z()) + g;
+            if constexpr (WithXsph)
+            {
+                R.xsph[a] = eps*vector(dx.x(), dx.y(), dx.z());
+            }
+        }
+
     //- drho/dt of wall particle a over its fluid neighbours (dynamic
     //  walls, either formulation: wall-wall pairs of one rigid wall have
     //  u_ab = 0)

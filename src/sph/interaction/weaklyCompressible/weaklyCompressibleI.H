@@ -59,7 +59,6 @@ void Foam::weaklyCompressible
     const UList<point>& x = P.x;
     const UList<vector>& U = P.U;
     const UList<scalar>& rho = P.rho;
-    const UList<scalar>& m = P.m;
     const UList<label>& kind = P.kind;
 
     const scalar eps = xsph_.epsilon();
@@ -72,9 +71,7 @@ void Foam::weaklyCompressible
     {
         if (kind[a] != sphParticles::FLUID)
         {
-            R.drhodt[a] =
-                wallDensity ? wallDensityRate(a, P, nbrs, kernel_) : 0;
-            R.dUdt[a] = Zero;
+            wallParticleRates(a, P, nbrs, kernel_, wallDensity, R);
             continue;
         }
 
@@ -87,17 +84,6 @@ void Foam::weaklyCompressible
         sphPairOf<Real> q;
         q.rhoA = rho[a];
         q.invRhoA = invRho[a];
-
-        // The pair's own data; rab and the velocity difference are taken
-        // in double, then rounded to Real
-        auto setPair = [&](const label b, const vector& rab, const scalar r2)
-        {
-            q.mb = m[b];
-            q.rhoB = rho[b];
-            q.invRhoB = invRho[b];
-            q.rab = toReal<Real>(rab);
-            q.r2 = r2;
-        };
 
         // The pressure gradient and continuity terms of pair a-b; q is set
         auto pressureAndContinuity = [&](const label b, const vec& uab)
@@ -112,7 +98,7 @@ void Foam::weaklyCompressible
             a, x,
             [&](const label b, const vector& rab, const scalar r2)
             {
-                setPair(b, rab, r2);
+                setNeighbour(q, P, b, rab, r2);
                 const Real r = std::sqrt(q.r2);
                 q.F = kernel_.template gradFactor<Real>(r);
                 const vec uab = toReal<Real>(ua - U[b]);
@@ -144,7 +130,7 @@ void Foam::weaklyCompressible
             a, x,
             [&](const label b, const vector& rab, const scalar r2)
             {
-                setPair(b, rab, r2);
+                setNeighbour(q, P, b, rab, r2);
                 q.F = kernel_.template gradFactor<Real>(std::sqrt(q.r2));
                 pressureAndContinuity(b, toReal<Real>(ua - U[b]));
 
@@ -159,11 +145,6 @@ void Foam::weaklyCompressible
             }
         );
 
-        R.drhodt[a] = drho;
-        R.dUdt[a] = vector(acc.x(), acc.y(), acc.z()) + g;
-        if constexpr (Xsph::enabled)
-        {
-            R.xsph[a] = eps*vector(dx.x(), dx.y(), dx.z());
-        }
+        storeRates<Xsph::enabled>(a, drho, acc, dx, g, eps, R);
     }
 }
