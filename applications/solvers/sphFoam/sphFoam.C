@@ -24,6 +24,15 @@ Usage
 
     Threads: OMP_NUM_THREADS. Restart: startFrom latestTime in controlDict.
 
+    The time step is the cloud's stability limit (constant/sphProperties
+    timeStep) unless controlDict says otherwise, as interFoam's do:
+    \verbatim
+        adjustTimeStep  no;     // default yes: deltaT is the fixed step
+        maxDeltaT       1e-4;   // default: none
+    \endverbatim
+    A fixed step above the limit is the user's choice; the divergence stop
+    names it as the likely cause when the run fails.
+
     A restart reads the cloud of the start time and never regenerates it:
     a start time whose cloud is incomplete (a run killed while writing) is
     a fatal error naming the missing files and the last complete time.
@@ -72,9 +81,31 @@ int main(int argc, char *argv[])
 
     Info<< "\nStarting time loop\n" << endl;
 
+    const bool adjustTimeStep =
+        runTime.controlDict().getOrDefault<bool>("adjustTimeStep", true);
+    const scalar maxDeltaT =
+        runTime.controlDict().getOrDefault<scalar>("maxDeltaT", GREAT);
+    if (!(maxDeltaT > 0))
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "Invalid maxDeltaT " << maxDeltaT << " in "
+            << runTime.controlDict().name() << nl
+            << "    allowed range: maxDeltaT > 0" << exit(FatalIOError);
+    }
+    if (!adjustTimeStep)
+    {
+        Info<< "Fixed time step deltaT " << runTime.deltaTValue()
+            << " (adjustTimeStep no)" << endl;
+    }
+
     while (runTime.run())
     {
-        runTime.setDeltaT(cloud.maxDeltaT());
+        // The limit is computed (and recorded for the diagnosis) either way
+        const scalar dtLimit = cloud.maxDeltaT();
+        if (adjustTimeStep)
+        {
+            runTime.setDeltaT(min(dtLimit, maxDeltaT));
+        }
         ++runTime;
 
         cloud.evolve();

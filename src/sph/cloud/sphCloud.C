@@ -84,6 +84,7 @@ void Foam::sphCloud::readResolution()
         sphCheck::inRange<scalar>(dict_, "neighbourSkin", 0, 2, 0.3);
     maxDensityVariation_ =
         sphCheck::inRange<scalar>(dict_, "maxDensityVariation", 1e-3, 10, 0.2);
+    maxMach_ = sphCheck::inRange<scalar>(dict_, "maxMach", 0.1, 10, 1);
 
     const dictionary& ts = dict_.optionalSubDict("timeStep");
     acousticCoeff_ = sphCheck::inRange<scalar>(ts, "acousticCoeff", 1e-3, 1, 0.25);
@@ -131,9 +132,16 @@ void Foam::sphCloud::generate()
 
 void Foam::sphCloud::evaluate(const scalar t)
 {
+    if (frame_)
+    {
+        g_ = frame_->gravity(params_.g, t);
+    }
     eos_->pressure(particles_.rho, particles_.p);
     neighbours_->update(particles_);
-    boundary_->correct(particles_, *neighbours_, *eos_, motion_.get(), t);
+    boundary_->correct
+    (
+        particles_, *neighbours_, *eos_, g_, motion_.get(), t
+    );
     interaction_->rates
     (
         particles_, *neighbours_, g_,
@@ -168,32 +176,6 @@ void Foam::sphCloud::reorder()
 }
 
 
-void Foam::sphCloud::checkState() const
-{
-    const sphCloudSurvey survey(particles_, params_.rho0, maxDensityVariation_);
-    const label bad = survey.firstNonFinite;
-    const label worst = survey.worst;
-    const scalar maxDev = survey.maxDensityDeviation;
-
-    if (bad >= 0 || maxDev > maxDensityVariation_)
-    {
-        const label i = bad >= 0 ? bad : worst;
-        FatalErrorInFunction
-            << "SPH run diverged at time " << time().timeName() << " (step "
-            << nSteps_ << ", dt " << time().deltaTValue() << "):" << nl
-            << "    particle " << particles_.origId[i] << " ("
-            << sphParticles::kindNames[sphParticles::kindType(particles_.kind[i])]
-            << ") at " << particles_.x[i] << " has U " << particles_.U[i]
-            << ", rho " << particles_.rho[i] << nl
-            << "    max |rho/rho0 - 1| = " << maxDev << " (limit "
-            << "maxDensityVariation " << maxDensityVariation_ << ")" << nl
-            << "    The last written time is kept. Try smaller timeStep"
-            << " coefficients, a larger c0 or more XSPH/viscosity."
-            << exit(FatalError);
-    }
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::sphCloud::sphCloud(const fvMesh& mesh)
@@ -215,7 +197,11 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     nSteps_(0),
     nEvaluations_(0),
     nAdvectionSteps_(0),
-    stepIndex_(0)
+    stepIndex_(0),
+    lastDt_(0),
+    stepLimit_(0),
+    maxMachRun_(0),
+    lastWriteTime_(mesh.time().timeName())
 {
     readResolution();
 
@@ -263,6 +249,15 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     }
 
     motion_ = wallMotion::New(mesh, dict_);
+    frame_ = frameAcceleration::New(dict_);
+    if (frame_)
+    {
+        g_ = frame_->gravity(params_.g, time().value());
+    }
+    domain_ = sphCloudSurvey::domain
+    (
+        mesh.bounds(), params_.g, dict_.getOrDefault<bool>("openTop", true)
+    );
     if (motion_)
     {
         motion_->initialise(particles_, time().value(), !restart);
@@ -312,6 +307,10 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
         << ", kernel " << kernel_->type() << ", c0 " << params_.c0
         << ", " << bytesPerParticle() << " bytes/particle" << nl << endl;
 
+    // Nothing enters the time loop that would stop it at once: a
+    // non-finite field or fluid inside a wall read at a restart
+    checkState();
+
     if (!restart)
     {
         reorder();
@@ -348,6 +347,8 @@ Foam::Pair<Foam::scalar> Foam::sphCloud::stepLimits(const scalar t)
         }
     }
 
+    maxMachRun_ = max(maxMachRun_, Foam::sqrt(u2Max)/params_.c0);
+
     const scalar h = params_.h;
     scalar dt = acousticCoeff_*h/eos_->c(rhoMax);
     if (f2Max > 0)
@@ -363,6 +364,7 @@ Foam::Pair<Foam::scalar> Foam::sphCloud::stepLimits(const scalar t)
     // h (a column at rest has none): it crosses advectionCoeff h
     const scalar uMax =
         max(Foam::sqrt(u2Max), Foam::sqrt(h*Foam::sqrt(f2Max)));
+    stepLimit_ = dt;
     const scalar dtMax = maxAcousticSubSteps_*dt;
     const scalar dtAdvection =
         uMax > 0 ? min(max(advectionCoeff_*h/uMax, dt), dtMax) : dtMax;
@@ -403,6 +405,7 @@ void Foam::sphCloud::acousticStep(const scalar t0, const scalar dt)
         motion_->move(particles_, t0 + dt);
     }
     ratesCurrent_ = integrator_->endRatesCurrent();
+    lastDt_ = dt;
     ++nSteps_;
     ++stepIndex_;
 
@@ -474,7 +477,10 @@ Foam::scalar Foam::sphCloud::maxSpeed() const
 
 Foam::scalar Foam::sphCloud::maxDensityDeviation() const
 {
-    return sphCloudSurvey(particles_, params_.rho0, GREAT).maxDensityDeviation;
+    return sphCloudSurvey
+    (
+        particles_, params_.rho0, GREAT, domain_, params_.g
+    ).maxDensityDeviation;
 }
 
 

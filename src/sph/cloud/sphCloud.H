@@ -39,8 +39,20 @@ Usage
         neighbourSkin    0.3;               // Verlet skin, times h
         maxParticles     2000000;           // optional: refuse larger cases
         maxDensityVariation 0.2;            // divergence stop, |rho/rho0-1|
+        maxMach          1;                 // divergence stop, max|U|/c0
+        openTop          true;              // fluid above the mesh is spray
+        frameAcceleration { ... }           // a shaken tank (frameAcceleration)
         timeStep         { advectionCoeff 0.25; }   // dual-criteria stepping
     \endverbatim
+
+    The divergence stop (checkState), after every step and on the state
+    read or generated at the start time, stops the run with a diagnosis
+    (the particle, the quantity, the likely cause) when a fluid particle
+    has a non-finite position, velocity or density, has left the mesh
+    (through a wall: outside its bounding box, or in no cell at the start),
+    moves faster than maxMach c0, or has |rho/rho0 - 1| above
+    maxDensityVariation. The last written time is kept and sphFoam exits
+    with a non-zero status.
 
     Dual-criteria time stepping (Zhang, Rezavand & Hu 2020, as SPHinXsys),
     on when timeStep/advectionCoeff > 0: runTime's time step is the
@@ -71,6 +83,9 @@ Usage
         neighbourSkin          | Skin of the neighbour lists / h, 0 to 2          | no       | 0.3
         pairPrecision          | Pair arithmetic: double or single (sphInteraction) | no     | double
         maxDensityVariation    | Divergence stop on abs(rho/rho0 - 1), 1e-3 to 10 | no       | 0.2
+        maxMach                | Divergence stop on max abs(U)/c0, 0.1 to 10      | no       | 1
+        openTop                | Fluid above the mesh's top is spray, not a leak  | no       | true
+        frameAcceleration      | The tank's acceleration (frameAcceleration)      | no       | none
         maxParticles           | Refuse a case estimated larger                   | no       | none
         timeStep/acousticCoeff | Ca of the acoustic limit, 1e-3 to 1              | no       | 0.25
         timeStep/forceCoeff    | Cf of the force limit, 1e-3 to 1                 | no       | 0.25
@@ -85,6 +100,7 @@ SourceFiles
     sphCloudIO.C
     sphCloudFiles.C
     sphCloudMemory.C
+    sphCloudCheck.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -106,6 +122,8 @@ SourceFiles
 #include "densityReinitialisation.H"
 #include "sphTimeIntegration.H"
 #include "wallMotion.H"
+#include "frameAcceleration.H"
+#include "sphCloudSurvey.H"
 
 namespace Foam
 {
@@ -134,8 +152,14 @@ class sphCloud
     autoPtr<neighbourList> neighbours_;
     autoPtr<vtpSeriesWriter> vtp_;
     autoPtr<wallMotion> motion_;
+    autoPtr<frameAcceleration> frame_;
 
+    //- Gravity felt at the last evaluation: params_.g (constant/g), less
+    //  the frame's acceleration of a shaken tank
     vector g_;
+
+    //- Where the fluid may be (the leak check)
+    sphCloudSurvey::domain domain_;
     label wallLayers_;
     label reorderInterval_;
     scalar neighbourSkin_;
@@ -151,6 +175,15 @@ class sphCloud
     scalar advectionCoeff_;
     label maxAcousticSubSteps_;
     scalar maxDensityVariation_;
+    scalar maxMach_;
+
+    //- For the diagnosis: the last step, the stability limit (acoustic,
+    //  force, viscous) of its start, the largest Mach number of the steps
+    //  so far and the last time written
+    scalar lastDt_;
+    scalar stepLimit_;
+    scalar maxMachRun_;
+    mutable word lastWriteTime_;
 
     // Private Member Functions
 
@@ -184,8 +217,13 @@ class sphCloud
         //- Sort all particle fields by cell
         void reorder();
 
-        //- Stop with a diagnosis if the state is not finite or diverged
+        //- Stop with a diagnosis if the state is not finite, has leaked
+        //  or diverged (sphCloudCheck.C); at the start time (no step yet)
+        //  also fluid in no mesh cell
         void checkState() const;
+
+        //- What probably made the run fail, for checkState's message
+        string likelyCause(const word& failure, const sphCloudSurvey& s) const;
 
         //- Read the cloud of the current time; false when the case has
         //  never written one. Fatal when it is incomplete (sphCloudFiles).
@@ -218,6 +256,9 @@ public:
         const equationOfState& eos() const { return *eos_; }
         const wallBoundary& boundary() const { return *boundary_; }
         const IOdictionary& dict() const { return dict_; }
+
+        //- Gravity felt now: constant/g, less a frameAcceleration
+        const vector& gravity() const { return g_; }
 
         //- Prescribed wall motion, null when every wall is fixed
         const wallMotion* motion() const { return motion_.get(); }

@@ -240,6 +240,7 @@ bool Foam::sphCloud::writeObject
     props.add("fields", sphCloudFiles::fieldNames);
     props.subDictOrAdd("processor0").add("particleCount", n);
     sphIO::writeAtomic(props, IOstream::ASCII, ver, IOstream::UNCOMPRESSED);
+    lastWriteTime_ = time().timeName();
 
     return true;
 }

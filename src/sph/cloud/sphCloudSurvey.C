@@ -12,6 +12,47 @@ License
 #include <omp.h>
 #endif
 
+Foam::sphCloudSurvey::domain::domain
+(
+    const boundBox& meshBounds,
+    const vector& g,
+    const bool openTop
+)
+:
+    bounds(meshBounds),
+    up(0),
+    upIsPositive(true),
+    openTop(openTop && mag(g) > 0)
+{
+    bounds.inflate(1e-9);   // a particle on a boundary face is inside
+    for (direction d = 1; d < vector::nComponents; ++d)
+    {
+        if (mag(g[d]) > mag(g[up])) up = d;
+    }
+    upIsPositive = g[up] < 0;
+}
+
+
+bool Foam::sphCloudSurvey::domain::outside(const point& x) const
+{
+    if (bounds.contains(x)) return false;
+    if (!openTop) return true;
+
+    // Spray above an open top has not gone through a wall
+    const bool above =
+        upIsPositive ? x[up] > bounds.max()[up] : x[up] < bounds.min()[up];
+    if (!above) return true;
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (d != up && (x[d] < bounds.min()[d] || x[d] > bounds.max()[d]))
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
 bool Foam::sphCloudSurvey::finite(const sphParticles& P, const label i)
 {
     const point& x = P.x[i];
@@ -25,12 +66,11 @@ Foam::sphCloudSurvey::sphCloudSurvey
 (
     const sphParticles& P,
     const scalar rho0,
-    const scalar densityLimit
+    const scalar densityLimit,
+    const domain& D,
+    const vector& g
 )
 {
-    // Each thread surveys one contiguous block; the blocks are combined in
-    // order, so the result does not depend on the threads' timing (and the
-    // first non-finite and worst particles are the lowest-indexed ones)
     const label n = P.size();
     #ifdef _OPENMP
     const label nBlocks = omp_get_max_threads();
@@ -52,7 +92,8 @@ Foam::sphCloudSurvey::sphCloudSurvey
             }
             if (P.kind[i] != sphParticles::FLUID) continue;
 
-            s.fluidMass += P.m[i];
+            const scalar m = P.m[i];
+            s.fluidMass += m;
             const scalar dev = mag(P.rho[i]/rho0 - 1);
             if (dev > s.maxDensityDeviation)
             {
@@ -60,6 +101,20 @@ Foam::sphCloudSurvey::sphCloudSurvey
                 s.worst = i;
             }
             if (dev > densityLimit) ++s.nOverLimit;
+
+            const scalar u2 = magSqr(P.U[i]);
+            if (u2 > s.maxSpeed)
+            {
+                s.maxSpeed = u2;    // squared until combined
+                s.fastest = i;
+            }
+            s.kineticEnergy += 0.5*m*u2;
+            s.potentialEnergy -= m*(g & P.x[i]);
+
+            if (D.outside(P.x[i]))
+            {
+                if (s.nOutside++ == 0) s.firstOutside = i;
+            }
         }
     }
 
@@ -70,6 +125,11 @@ Foam::sphCloudSurvey::sphCloudSurvey
             firstNonFinite = s.firstNonFinite;
         }
         nNonFinite += s.nNonFinite;
+        if (nOutside == 0 && s.nOutside > 0)
+        {
+            firstOutside = s.firstOutside;
+        }
+        nOutside += s.nOutside;
         fluidMass += s.fluidMass;
         if (s.maxDensityDeviation > maxDensityDeviation)
         {
@@ -77,5 +137,13 @@ Foam::sphCloudSurvey::sphCloudSurvey
             worst = s.worst;
         }
         nOverLimit += s.nOverLimit;
+        if (s.maxSpeed > maxSpeed)
+        {
+            maxSpeed = s.maxSpeed;
+            fastest = s.fastest;
+        }
+        kineticEnergy += s.kineticEnergy;
+        potentialEnergy += s.potentialEnergy;
     }
+    maxSpeed = Foam::sqrt(maxSpeed);
 }

@@ -15,7 +15,17 @@ Description
     - non-finite: any particle whose position, velocity or density is not
       finite (the first one is kept for the diagnosis);
     - fluid mass, the largest |rho/rho0 - 1| of the fluid and the particle
-      with it, and how many fluid particles exceed a density limit.
+      with it, and how many fluid particles exceed a density limit;
+    - the fastest fluid particle;
+    - fluid outside the domain (a leak through a wall): outside the mesh's
+      bounding box, except above its top when the top is open;
+    - the fluid's kinetic energy sum m |U|^2/2 and potential energy
+      sum -m g.x (the elastic energy needs the equation of state: it is
+      summed where it is needed, cloudStatistics' rows).
+
+    Each thread surveys one contiguous block and the blocks are combined in
+    order: the result does not depend on the threads' timing, and the
+    particles named are the lowest-indexed ones.
 
 SourceFiles
     sphCloudSurvey.C
@@ -26,18 +36,41 @@ SourceFiles
 #define sphCloudSurvey_H
 
 #include "sphParticles.H"
+#include "boundBox.H"
 
 namespace Foam
 {
 
 struct sphCloudSurvey
 {
+    //- Where fluid may be: the mesh's bounding box, open above its top
+    //  ("up" against the largest component of gravity) when openTop
+    struct domain
+    {
+        boundBox bounds;
+        direction up = 1;
+        bool upIsPositive = true;
+        bool openTop = true;
+
+        domain() = default;
+        domain(const boundBox& meshBounds, const vector& g, const bool openTop);
+
+        //- Whether a fluid particle at x has left the domain
+        bool outside(const point& x) const;
+    };
+
     scalar fluidMass = 0;
     scalar maxDensityDeviation = 0;
     label worst = -1;
     label nOverLimit = 0;
     label nNonFinite = 0;
     label firstNonFinite = -1;
+    label nOutside = 0;
+    label firstOutside = -1;
+    scalar maxSpeed = 0;
+    label fastest = -1;
+    scalar kineticEnergy = 0;
+    scalar potentialEnergy = 0;
 
     sphCloudSurvey() = default;
 
@@ -45,7 +78,9 @@ struct sphCloudSurvey
     (
         const sphParticles& P,
         const scalar rho0,
-        const scalar densityLimit
+        const scalar densityLimit,
+        const domain& D,
+        const vector& g
     );
 
     //- Whether particle i's position, velocity and density are finite

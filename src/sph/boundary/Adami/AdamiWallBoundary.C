@@ -57,6 +57,7 @@ void Foam::sphWallBoundaries::Adami::correct
     sphParticles& P,
     const neighbourList& nbrs,
     const equationOfState& eos,
+    const vector& g,
     const wallMotion* motion,
     const scalar t
 )
@@ -76,7 +77,7 @@ void Foam::sphWallBoundaries::Adami::correct
     const UList<label>& kind = P.kind;
     UList<scalar>& p = P.p;
     UList<scalar>& rho = P.rho;
-    const vector g = params_.g;
+    // gravity in the walls' frame (with a frameAcceleration, g - a(t))
     const scalar rho0 = params_.rho0;
     const scalar pMin = clip_ ? 0 : eos.p(0.5*rho0);
 

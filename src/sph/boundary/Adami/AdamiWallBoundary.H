@@ -102,6 +102,7 @@ public:
         sphParticles& P,
         const neighbourList& nbrs,
         const equationOfState& eos,
+        const vector& g,
         const wallMotion* motion,
         const scalar t
     );

@@ -63,6 +63,7 @@ public:
         sphParticles&,
         const neighbourList&,
         const equationOfState&,
+        const vector&,
         const wallMotion*,
         const scalar
     )

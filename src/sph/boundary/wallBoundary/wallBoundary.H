@@ -103,12 +103,14 @@ public:
 
     //- The wall pass, after the equation of state has set p from rho and
     //  the lists hold every pair at the current positions: set the pressure, density
-    //  and velocity the wall particles present to the fluid at time t
+    //  and velocity the wall particles present to the fluid at time t,
+    //  with g the gravity felt in the walls' frame
     virtual void correct
     (
         sphParticles& P,
         const neighbourList& nbrs,
         const equationOfState& eos,
+        const vector& g,
         const wallMotion* motion,
         const scalar t
     ) = 0;

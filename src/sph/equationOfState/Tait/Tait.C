@@ -39,6 +39,20 @@ Foam::scalar Foam::sphEquationsOfState::Tait::rho(const scalar p) const
 }
 
 
+Foam::scalar Foam::sphEquationsOfState::Tait::elasticEnergy
+(
+    const scalar rho
+) const
+{
+    const scalar r = rho/rho0_;
+    const scalar gm1 = gamma_ - 1;
+    // gamma = 1 is the limit (r^(gamma-1) - 1)/(gamma - 1) -> ln r
+    const scalar compression =
+        mag(gm1) < 1e-9 ? Foam::log(r) : (Foam::pow(r, gm1) - 1)/gm1;
+    return B_/rho0_*(compression + 1/r - 1);
+}
+
+
 Foam::scalar Foam::sphEquationsOfState::Tait::c(const scalar rho) const
 {
     return c0_*Foam::pow(rho/rho0_, 0.5*(gamma_ - 1));

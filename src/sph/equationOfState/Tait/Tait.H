@@ -52,6 +52,9 @@ public:
     virtual scalar rho(const scalar p) const;
     virtual scalar c(const scalar rho) const;
     virtual void pressure(const UList<scalar>& rho, UList<scalar>& p) const;
+
+    //- B/rho0 ((r^(gamma-1) - 1)/(gamma - 1) + 1/r - 1), r = rho/rho0
+    virtual scalar elasticEnergy(const scalar rho) const;
 };
 
 } // End namespace sphEquationsOfState

@@ -123,6 +123,12 @@ public:
 
     //- p = p(rho) for a whole array
     virtual void pressure(const UList<scalar>& rho, UList<scalar>& p) const = 0;
+
+    //- Elastic energy per unit mass stored at density rho, the work of
+    //  compression from rho0: e = integral of p/rho^2 drho. With the
+    //  kinetic and potential energy it is what the inviscid scheme
+    //  conserves (cloudStatistics' energy column)
+    virtual scalar elasticEnergy(const scalar rho) const = 0;
 };
 
 } // End namespace Foam

@@ -48,6 +48,13 @@ public:
     virtual scalar rho(const scalar p) const { return rho0_ + p/c02_; }
     virtual scalar c(const scalar) const { return c0_; }
     virtual void pressure(const UList<scalar>& rho, UList<scalar>& p) const;
+
+    //- c0^2 (ln r + 1/r - 1), r = rho/rho0
+    virtual scalar elasticEnergy(const scalar rho) const
+    {
+        const scalar r = rho/rho0_;
+        return c02_*(Foam::log(r) + 1/r - 1);
+    }
 };
 
 } // End namespace sphEquationsOfState

@@ -33,6 +33,8 @@ Foam::functionObjects::cloudStatistics::cloudStatistics
     sweepIndex_(-1),
     mass_(0),
     mass0_(-1),
+    kinetic_(0),
+    potential_(0),
     maxDensityWrite_(0),
     maxDensityRun_(0),
     nOverLimitWrite_(0),
@@ -47,59 +49,38 @@ Foam::functionObjects::cloudStatistics::cloudStatistics
 }
 
 
-void Foam::functionObjects::cloudStatistics::sweep
+Foam::sphCloudSurvey Foam::functionObjects::cloudStatistics::sweep
 (
-    const sphCloud& cloud,
-    scalar& mass,
-    scalar& maxDensity,
-    label& nOverLimit,
-    label& nNonFinite,
-    label& nOutside,
-    scalar& maxSpeed
+    const sphCloud& cloud
+) const
+{
+    const sphParameters& par = cloud.parameters();
+    return sphCloudSurvey
+    (
+        cloud.particles(), par.rho0, densityLimit_,
+        sphCloudSurvey::domain(mesh_.bounds(), par.g, openTop_), par.g
+    );
+}
+
+
+Foam::scalar Foam::functionObjects::cloudStatistics::elasticEnergy
+(
+    const sphCloud& cloud
 ) const
 {
     const sphParticles& P = cloud.particles();
-    const scalar rho0 = cloud.parameters().rho0;
-    boundBox bb(mesh_.bounds());
-    bb.inflate(1e-9);   // a particle on a boundary face is inside
-
-    // "Up" is against the largest component of gravity
-    const vector& g = cloud.parameters().g;
-    direction up = 0;
-    for (direction d = 1; d < vector::nComponents; ++d)
-    {
-        if (mag(g[d]) > mag(g[up])) up = d;
-    }
-    const bool skipUp = openTop_ && mag(g) > 0;
-
-    // The checks the cloud's divergence stop makes too
-    const sphCloudSurvey survey(P, rho0, densityLimit_);
-    mass = survey.fluidMass;
-    maxDensity = survey.maxDensityDeviation;
-    nOverLimit = survey.nOverLimit;
-    nNonFinite = survey.nNonFinite;
-
-    label nOut = 0;
-    scalar u2 = 0;
+    const equationOfState& eos = cloud.eos();
     const label n = P.size();
-    #pragma omp parallel for schedule(static) reduction(max: u2) reduction(+: nOut)
+    scalar e = 0;
+    #pragma omp parallel for schedule(static) reduction(+: e)
     for (label i = 0; i < n; ++i)
     {
-        if (P.kind[i] != sphParticles::FLUID || !sphCloudSurvey::finite(P, i))
+        if (P.kind[i] == sphParticles::FLUID)
         {
-            continue;
+            e += P.m[i]*eos.elasticEnergy(P.rho[i]);
         }
-        u2 = max(u2, magSqr(P.U[i]));
-        const point& x = P.x[i];
-
-        // Spray above an open top has not gone through a wall
-        const bool above =
-            g[up] < 0 ? x[up] > bb.max()[up] : x[up] < bb.min()[up];
-        if (skipUp && above) continue;
-        if (!bb.contains(x)) ++nOut;
     }
-    nOutside = nOut;
-    maxSpeed = Foam::sqrt(u2);
+    return e;
 }
 
 
@@ -134,15 +115,18 @@ bool Foam::functionObjects::cloudStatistics::execute()
     const sphCloud* cloudPtr = findCloud();
     if (!cloudPtr) return false;
 
-    scalar maxDensity, maxSpeed;
-    label nOverLimit, nNonFinite, nOutside;
-    sweep
-    (
-        *cloudPtr, mass_, maxDensity, nOverLimit, nNonFinite, nOutside,
-        maxSpeed
-    );
+    const sphCloudSurvey survey(sweep(*cloudPtr));
+    mass_ = survey.fluidMass;
+    kinetic_ = survey.kineticEnergy;
+    potential_ = survey.potentialEnergy;
+    const scalar maxDensity = survey.maxDensityDeviation;
+    const label nOverLimit = survey.nOverLimit;
+    const label nNonFinite = survey.nNonFinite;
+    const label nOutside = survey.nOutside;
+    const scalar maxSpeed = survey.maxSpeed;
     sweepIndex_ = time_.timeIndex();
-    if (mass0_ < 0) mass0_ = mass_;
+    const bool first = mass0_ < 0;
+    if (first) mass0_ = mass_;
 
     maxDensityWrite_ = max(maxDensityWrite_, maxDensity);
     nOverLimitWrite_ = max(nOverLimitWrite_, nOverLimit);
@@ -151,7 +135,9 @@ bool Foam::functionObjects::cloudStatistics::execute()
     nOutsideWrite_ = max(nOutsideWrite_, nOutside);
     nNonFiniteWrite_ = max(nNonFiniteWrite_, nNonFinite);
     maxSpeedWrite_ = max(maxSpeedWrite_, maxSpeed);
-    return true;
+
+    // A row of the start time: the energy's reference
+    return first ? write() : true;
 }
 
 
@@ -168,13 +154,16 @@ bool Foam::functionObjects::cloudStatistics::write()
     if (openCsv("cloudStatistics.csv"))
     {
         file_() << "t,nFluid,massError,maxDensity,nOverLimit,maxSpeed,"
-            "nNonFinite,nOutside" << nl;
+            "nNonFinite,nOutside,kinetic,potential,elastic,energy" << nl;
     }
+    const scalar elastic = elasticEnergy(cloud);
     file_() << time_.value() << ','
         << cloud.particles().count(sphParticles::FLUID) << ','
         << mass_/mass0_ - 1 << ',' << maxDensityWrite_ << ','
         << nOverLimitWrite_ << ',' << maxSpeedWrite_ << ','
-        << nNonFiniteWrite_ << ',' << nOutside << endl;
+        << nNonFiniteWrite_ << ',' << nOutside << ','
+        << kinetic_ << ',' << potential_ << ',' << elastic << ','
+        << kinetic_ + potential_ + elastic << endl;
 
     maxDensityWrite_ = 0;
     nOverLimitWrite_ = 0;

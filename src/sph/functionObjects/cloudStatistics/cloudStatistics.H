@@ -30,7 +30,17 @@ Description
 
     Columns of postProcessing/<name>/<startTime>/cloudStatistics.csv:
     t, nFluid, massError, maxDensity, nOverLimit, maxSpeed, nNonFinite,
-    nOutside.
+    nOutside, kinetic, potential, elastic, energy; the first row is the
+    start time's.
+
+        kinetic      sum m |U|^2/2 of the fluid (J, per metre of depth in 2D)
+        potential    sum -m g.x of the fluid, g of constant/g
+        elastic      sum m e(rho), e the work of compression from rho0
+                     (equationOfState::elasticEnergy)
+        energy       their sum: without viscosity, diffusion and walls'
+                     work it is what the scheme conserves; it can only fall
+                     in a fixed tank. A shaken tank's (frameAcceleration)
+                     rises with the work of the frame's force.
     At the end of the run it prints the extremes over the whole run.
 
 Usage
@@ -66,6 +76,7 @@ SourceFiles
 #define functionObjects_cloudStatistics_H
 
 #include "sphCloudFunctionObject.H"
+#include "sphCloudSurvey.H"
 
 namespace Foam
 {
@@ -86,6 +97,9 @@ class cloudStatistics
     label sweepIndex_;
     scalar mass_;
     scalar mass0_;
+    //- Kinetic and potential energy of the fluid at the last sweep
+    scalar kinetic_;
+    scalar potential_;
     scalar maxDensityWrite_;
     scalar maxDensityRun_;
     label nOverLimitWrite_;
@@ -96,18 +110,11 @@ class cloudStatistics
     label nNonFiniteWrite_;
     scalar maxSpeedWrite_;
 
-    //- Fluid mass, max density deviation, non-finite and outside-box
-    //  counts, max speed of the finite fluid particles
-    void sweep
-    (
-        const sphCloud& cloud,
-        scalar& mass,
-        scalar& maxDensity,
-        label& nOverLimit,
-        label& nNonFinite,
-        label& nOutside,
-        scalar& maxSpeed
-    ) const;
+    //- The cloud's survey with this object's density limit and domain
+    sphCloudSurvey sweep(const sphCloud& cloud) const;
+
+    //- Elastic energy of the fluid, sum m e(rho) (equationOfState)
+    scalar elasticEnergy(const sphCloud& cloud) const;
 
     //- Fluid particles inside the bounding box but in no mesh cell
     label countOutsideCells(const sphCloud& cloud) const;

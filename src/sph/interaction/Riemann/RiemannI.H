@@ -70,6 +70,8 @@ void Foam::Riemann
     const UList<label>& kind = P.kind;
 
     const scalar eps = xsph_.epsilon();
+    // delta-SPH's hydrostatic correction follows this evaluation's gravity
+    const DensityDiffusion densityDiffusion(densityDiffusion_, g);
     const Real invZ = 1/impedance_;
     const Real impedance = impedance_;
     const Real betaSlope = limiter_/c0_;
@@ -131,7 +133,7 @@ void Foam::Riemann
                 }
                 if constexpr (DensityDiffusion::enabled)
                 {
-                    drho += densityDiffusion_.term(q);
+                    drho += densityDiffusion.term(q);
                 }
                 if constexpr (Xsph::enabled)
                 {

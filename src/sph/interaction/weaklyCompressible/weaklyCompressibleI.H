@@ -62,6 +62,8 @@ void Foam::weaklyCompressible
     const UList<label>& kind = P.kind;
 
     const scalar eps = xsph_.epsilon();
+    // delta-SPH's hydrostatic correction follows this evaluation's gravity
+    const DensityDiffusion densityDiffusion(densityDiffusion_, g);
     prepare(P);
     const UList<scalar>& invRho = invRho_;
     const UList<scalar>& pOverRho2 = pOverRho2_;
@@ -110,7 +112,7 @@ void Foam::weaklyCompressible
                 }
                 if constexpr (DensityDiffusion::enabled)
                 {
-                    drho += densityDiffusion_.term(q);
+                    drho += densityDiffusion.term(q);
                 }
                 if constexpr (Xsph::enabled)
                 {

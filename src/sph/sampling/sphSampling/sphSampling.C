@@ -270,7 +270,7 @@ Foam::scalar Foam::sphSampling::wallPressure
     const sphParticles& P = cloud_.particles();
     const sphKernel& W = cloud_.kernel();
     const equationOfState& eos = cloud_.eos();
-    const vector ga = cloud_.parameters().g - aw;
+    const vector ga = cloud_.gravity() - aw;
     scalar sw = 0, swp = 0;
     search_.forEachNear
     (
@@ -299,7 +299,7 @@ Foam::scalar Foam::sphSampling::wallParticlePressure
     const point xw(onPlane(xw0));
     const sphParticles& P = cloud_.particles();
     const sphKernel& W = cloud_.kernel();
-    const vector ga = cloud_.parameters().g - aw;
+    const vector ga = cloud_.gravity() - aw;
     scalar sw = 0, swp = 0;
     bool wet = false;
     search_.forEachNear

@@ -125,7 +125,7 @@ int main(int argc, char *argv[])
         SPH_CHECK(!walls->evolvesWallDensity());
 
         eos->pressure(P.rho, P.p);
-        walls->correct(P, search, *eos, nullptr, 0);
+        walls->correct(P, search, *eos, params.g, nullptr, 0);
         const UList<vector>& ghost = walls->velocity(P);
         const vector expected = slip == "noSlip" ? -u : vector(0.3, 0.2, 0);
 
@@ -174,7 +174,7 @@ int main(int argc, char *argv[])
         autoPtr<wallBoundary> walls(wallBoundary::New(d, mesh, params, *kernel));
         sphParticles S(P);
         forAll(S.p, i) if (S.isFluid(i)) S.p[i] = -5000;
-        walls->correct(S, search, *eos, nullptr, 0);
+        walls->correct(S, search, *eos, params.g, nullptr, 0);
         scalar pMin = GREAT;
         forAll(S.p, i) if (!S.isFluid(i) && S.x[i].x() < 0.7) pMin = min(pMin, S.p[i]);
         Info<< "Adami, suction, clipNegativePressure " << clip

@@ -140,7 +140,17 @@ int main(int argc, char* argv[])
             SPH_CHECK_CLOSE(eos->c(rho[i]), closedFormC(type, rho[i]), 1e-12*c0);
             SPH_CHECK_CLOSE(eos->rho(eos->p(rho[i])), rho[i], 1e-12*rho0);
             SPH_CHECK_CLOSE(p[i], eos->p(rho[i]), 1e-14*pScale);
+
+            // Elastic energy: de/drho = p/rho^2 (central difference, error
+            // of order d^2 e''' ~ 1e-10 of c0^2), zero at rho0, never
+            // negative (the compression work is stored either way)
+            const scalar d = 1e-4*rho0;
+            const scalar dedrho =
+                (eos->elasticEnergy(rho[i] + d) - eos->elasticEnergy(rho[i] - d))/(2*d);
+            SPH_CHECK_CLOSE(dedrho, eos->p(rho[i])/sqr(rho[i]), 1e-7*c0*c0/rho0);
+            SPH_CHECK(eos->elasticEnergy(rho[i]) >= 0);
         }
+        SPH_CHECK_CLOSE(eos->elasticEnergy(rho0), 0, 1e-15*c0*c0);
 
         // Liu's estimate when c0 is not given: U0^2 = 2 g L dominates g L
         const sphParameters liu(parameters());

@@ -63,6 +63,9 @@ struct deltaSPH
     //- delta h c0
     scalar coeff_;
 
+    //- rho0/c0^2
+    scalar rho0OverC02_;
+
     //- rho0 g/c0^2: hydrostatic density gradient
     vector rhoHGrad_;
 
@@ -80,7 +83,17 @@ struct deltaSPH
     deltaSPH(const dictionary& dict, const sphParameters& params)
     :
         coeff_(readDelta(dict)*params.h*params.c0),
-        rhoHGrad_(params.rho0*params.g/sqr(params.c0))
+        rho0OverC02_(params.rho0/sqr(params.c0)),
+        rhoHGrad_(rho0OverC02_*params.g)
+    {}
+
+    //- The same term for the gravity g of this evaluation (a shaken
+    //  tank's frame: g - a(t))
+    deltaSPH(const deltaSPH& d, const vector& g)
+    :
+        coeff_(d.coeff_),
+        rho0OverC02_(d.rho0OverC02_),
+        rhoHGrad_(rho0OverC02_*g)
     {}
 
     //- Contribution to drho_a/dt; rab = x_a - x_b, F: grad_a W = F rab

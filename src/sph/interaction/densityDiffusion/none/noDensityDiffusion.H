@@ -39,6 +39,7 @@ struct none
     static constexpr bool enabled = false;
 
     none(const dictionary&, const sphParameters&) {}
+    none(const none&, const vector&) {}
 
     template<class Real>
     inline Real term

@@ -1,0 +1,176 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Description
+    The divergence stop of sphCloud: what failed, on which particle, and
+    what probably caused it.
+
+\*---------------------------------------------------------------------------*/
+
+#include "sphCloud.H"
+#include "Time.H"
+#include "indexedOctree.H"
+#include "treeDataCell.H"
+#include <cmath>
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+Foam::string Foam::sphCloud::likelyCause
+(
+    const word& failure,
+    const sphCloudSurvey& s
+) const
+{
+    OStringStream os;
+    const scalar c0 = params_.c0;
+    const scalar mach = max(maxMachRun_, s.maxSpeed/c0);
+    bool found = false;
+
+    if (nSteps_ == 0)
+    {
+        os  << "    - the start time's cloud holds it: a field edited or"
+            << " damaged, or fluid placed in a wall (check the fluid regions"
+            << " and the start time's lagrangian files)" << nl;
+        return os.str();
+    }
+    if (stepLimit_ > 0 && lastDt_ > 1.05*stepLimit_)
+    {
+        os  << "    - the time step " << lastDt_ << " s is "
+            << lastDt_/stepLimit_ << " times the stability limit "
+            << stepLimit_ << " s (acoustic, force and viscous, eq. 10):"
+            << " a fixed deltaT (adjustTimeStep no) or a maxDeltaT in"
+            << " controlDict overrides it; set adjustTimeStep yes" << nl;
+        found = true;
+    }
+    // An unstable step blows the speeds up too: the Mach number says
+    // nothing then
+    if (!found && (mach > 0.3 || failure == "speed limit"))
+    {
+        os  << "    - c0 = " << c0 << " m/s is too low for this flow: it"
+            << " reached Mach " << mach << " (max|U| " << mach*c0
+            << " m/s); weak compressibility needs Mach below about 0.1:"
+            << " c0 >= 10 max|U| (TaitCoeffs c0, or a smaller"
+            << " densityVariation)" << nl;
+        found = true;
+    }
+    if (failure == "leak" && nSteps_ <= 1)
+    {
+        os  << "    - it started inside or next to a wall: check the fluid"
+            << " regions and the start time's positions" << nl;
+        found = true;
+    }
+    if (failure == "leak")
+    {
+        const label support =
+            label(std::ceil(kernel_->radius()/params_.dx - 1e-6));
+        if (wallLayers_ < support)
+        {
+            os  << "    - walls/layers " << wallLayers_ << " is thinner than"
+                << " the kernel's support (" << support << " layers)" << nl;
+            found = true;
+        }
+    }
+    if (!found)
+    {
+        os  << "    - an instability of the scheme at these settings:"
+            << " smaller timeStep coefficients, artificial viscosity or"
+            << " density diffusion (doc/stability.md maps the stable"
+            << " ranges)" << nl;
+    }
+    return os.str();
+}
+
+
+void Foam::sphCloud::checkState() const
+{
+    const sphCloudSurvey s
+    (
+        particles_, params_.rho0, maxDensityVariation_, domain_, params_.g
+    );
+    const sphParticles& P = particles_;
+
+    // The first failure in order of severity, and its particle
+    word failure;
+    label i = -1;
+    OStringStream what;
+    if (s.nNonFinite > 0)
+    {
+        failure = "non-finite value";
+        i = s.firstNonFinite;
+        what<< s.nNonFinite << " particle(s) with a non-finite";
+        const point& x = P.x[i];
+        if (!(std::isfinite(x.x()) && std::isfinite(x.y()) && std::isfinite(x.z())))
+        {
+            what<< " position";
+        }
+        if (!std::isfinite(magSqr(P.U[i]))) what<< " velocity U";
+        if (!std::isfinite(P.rho[i])) what<< " density rho";
+    }
+    else if (s.nOutside > 0)
+    {
+        failure = "leak";
+        i = s.firstOutside;
+        what<< s.nOutside << " fluid particle(s) outside the mesh's bounds "
+            << domain_.bounds << (domain_.openTop ? " (open above)" : "")
+            << ": through a wall";
+    }
+    else if (s.maxSpeed > maxMach_*params_.c0)
+    {
+        failure = "speed limit";
+        i = s.fastest;
+        what<< "|U| = " << s.maxSpeed << " m/s, Mach "
+            << s.maxSpeed/params_.c0 << " (limit maxMach " << maxMach_
+            << ")";
+    }
+    else if (s.maxDensityDeviation > maxDensityVariation_)
+    {
+        failure = "density limit";
+        i = s.worst;
+        what<< "|rho/rho0 - 1| = " << s.maxDensityDeviation
+            << (P.rho[i] > params_.rho0 ? " (compression)" : " (tension)")
+            << " (limit maxDensityVariation " << maxDensityVariation_
+            << "), " << s.nOverLimit << " fluid particle(s) over it";
+    }
+    else if (nSteps_ == 0)
+    {
+        // At the start: fluid in no cell of the mesh (behind a wall that
+        // is not on the bounding box, e.g. a slope); the steps check the
+        // box only, cloudStatistics every cell at its rows
+        const indexedOctree<treeDataCell>& tree = mesh_.cellTree();
+        forAll(P.x, j)
+        {
+            if (P.kind[j] == sphParticles::FLUID && tree.findInside(P.x[j]) < 0)
+            {
+                failure = "leak";
+                i = j;
+                what<< "fluid particle in no cell of the mesh: inside a wall";
+                break;
+            }
+        }
+    }
+    if (i < 0) return;
+
+    const bool atStart = nSteps_ == 0;
+    FatalErrorInFunction
+        << (atStart ? "Invalid SPH state" : "SPH run diverged") << " at time "
+        << time().timeName() << " (step " << nSteps_ << ", dt " << lastDt_
+        << "): " << failure << nl
+        << "    " << what.str().c_str() << nl
+        << "    particle " << P.origId[i] << " ("
+        << sphParticles::kindNames[sphParticles::kindType(P.kind[i])]
+        << ") at " << P.x[i] << ": U " << P.U[i] << ", rho " << P.rho[i]
+        << ", p " << P.p[i] << nl
+        << "    max |rho/rho0 - 1| " << s.maxDensityDeviation
+        << ", max|U| " << s.maxSpeed << " m/s, c0 " << params_.c0
+        << " m/s" << nl
+        << "  Likely cause:" << nl << likelyCause(failure, s).c_str()
+        << "    The last written time, " << lastWriteTime_ << ", is kept"
+        << (atStart ? "" : ": restart from it after the change") << "."
+        << exit(FatalError);
+}
+
+
+// ************************************************************************* //
