@@ -3,6 +3,9 @@
 
     editCloud.py TIMEDIR intoWall X Y Z   move the first fluid particle to
                                           (X Y Z) (ascii positions)
+    editCloud.py TIMEDIR jitter A SEED    move every fluid particle by a
+                                          uniform random offset in [-A, A]
+                                          along x and y (ascii positions)
     editCloud.py TIMEDIR nan FIELD N      set the first component of FIELD
                                           of the N-th fluid particle to NaN
                                           (binary fields: an ascii file
@@ -12,6 +15,7 @@ TIMEDIR is a time directory holding lagrangian/sphCloud/. Prints what it
 changed; exits non-zero when the file is not in the expected format.
 """
 import math
+import random
 import re
 import struct
 import sys
@@ -43,17 +47,29 @@ def main():
     time_dir, what = sys.argv[1], sys.argv[2]
     cloud = time_dir + '/lagrangian/sphCloud'
     fluid = fluid_indices(cloud)
-    if what == 'intoWall':
+    if what in ('intoWall', 'jitter'):
         path = cloud + '/positions'
         text = open(path).read()
         head_end = text.index('}', text.index('FoamFile')) + 1
         m = re.compile(r'\n(\d+)\n\(\n').search(text, head_end)
+        if m is None:
+            sys.exit('%s: not an ascii list of positions' % path)
         lines = text[m.end():].split('\n')
-        i = fluid[0]
-        old = lines[i]
-        lines[i] = re.sub(r'^\([^)]*\)', '(%s %s %s)' % tuple(sys.argv[3:6]), old)
+        if what == 'intoWall':
+            i = fluid[0]
+            old = lines[i]
+            lines[i] = re.sub(r'^\([^)]*\)', '(%s %s %s)' % tuple(sys.argv[3:6]), old)
+            print('particle %d: %s -> %s' % (i, old, lines[i]))
+        else:
+            amplitude, rng = float(sys.argv[3]), random.Random(int(sys.argv[4]))
+            for i in fluid:
+                p = re.match(r'^\(([^)]*)\)(.*)$', lines[i])
+                x, y, z = map(float, p.group(1).split())
+                x += rng.uniform(-amplitude, amplitude)
+                y += rng.uniform(-amplitude, amplitude)
+                lines[i] = '(%r %r %r)%s' % (x, y, z, p.group(2))
+            print('%d fluid particles moved by up to %g' % (len(fluid), amplitude))
         open(path, 'w').write(text[:m.end()] + '\n'.join(lines))
-        print('particle %d: %s -> %s' % (i, old, lines[i]))
     elif what == 'nan':
         field, nth = sys.argv[3], int(sys.argv[4])
         path = cloud + '/' + field

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The stability map from the cells tests/stress/run ran.
 
-    stabilityMap.py CELLS OUT [--prefix P] [--expect SET:PARAM:VALUE:stable|REASON ...]
+    stabilityMap.py CELLS OUT [--prefix P] [--expect SET:PARAM:VALUE:stable|fail|REASON ...]
                     [--maxRise F]
 
 Per cell (a case folder written by runCell): stable (reached its end time
@@ -15,8 +15,9 @@ releases (dPE = PE(0) - min PE over the run):
 plus the RMS front and height against Martin & Moyce (T <= 3) where the
 run reached T = 3. Writes OUT/P.csv, OUT/P.png (the map) and
 OUT/P_energy.png (energy over time of each set's base cell); prints the
-table. --expect makes it a test: each named cell must be stable, or fail
-for that reason; --maxRise bounds every stable cell's energy rise.
+table. --expect makes it a test: each named cell must be stable, or be
+stopped by the divergence stop (fail) or for that reason; --maxRise
+bounds every stable cell's energy rise.
 """
 import argparse
 import csv
@@ -47,8 +48,10 @@ def cell(path):
     set_, param, value, N, end = open(os.path.join(path, 'cell')).read().split()
     rc, seconds = open(os.path.join(path, 'rc')).read().split()
     log = open(os.path.join(path, 'log.sphFoam')).read()
+    entries = os.path.join(path, 'entries')
     r = dict(set=set_, parameter=param, value=value, N=int(N), end=float(end),
-             rc=int(rc), seconds=int(seconds), path=path)
+             rc=int(rc), seconds=int(seconds), path=path,
+             entries=open(entries).read().strip() if os.path.exists(entries) else '')
     m = re.search(r'SPH run diverged at time (\S+) \(step (\d+)[^)]*\): (.*)', log)
     r['failure'] = m.group(3).strip() if m else ''
     r['failure_time'] = float(m.group(1)) if m else ''
@@ -149,10 +152,16 @@ def plot_energy(cells, sets, png):
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6.5, 4))
     for s in sets:
-        for c in cells:
-            if c['set'] == s and c['parameter'] == 'base' and c['energy']:
-                t, e = zip(*c['energy'])
-                ax.plot(t, e, label='%s a/%d%s' % (s, c['N'], '' if c['stable'] else ' (stopped)'))
+        base = [c for c in cells if c['set'] == s and c['parameter'] == 'base' and c['energy']]
+        # A set whose base cell fails: also its stable cell of smallest Ca
+        if base and not base[0]['stable']:
+            base += sorted((c for c in cells if c['set'] == s and c['parameter'] == 'acousticCoeff'
+                            and c['stable'] and c['energy']), key=lambda c: float(c['value']))[:1]
+        for c in base:
+            t, e = zip(*c['energy'])
+            ax.plot(t, e, label='%s a/%d%s%s' % (
+                s, c['N'], '' if c['parameter'] == 'base' else ' Ca %s' % c['value'],
+                '' if c['stable'] else ' (stopped)'))
     ax.set(xlabel='t (s)', ylabel='(E(t) - E(0)) / (PE(0) - min PE)',
            title='Mechanical + elastic energy of the dam break')
     ax.grid(alpha=0.3)
@@ -178,7 +187,7 @@ def main():
             if any(c['set'] == s for c in cells)]
     params = [p for p in SWEEP_ORDER if any(c['parameter'] == p for c in cells)]
 
-    fields = ['set', 'parameter', 'value', 'N', 'end', 'stable', 'failure_time', 'failure',
+    fields = ['set', 'parameter', 'value', 'N', 'entries', 'end', 'stable', 'failure_time', 'failure',
               'cause', 'max_density_deviation', 'energy_rise', 'dissipated', 'steps',
               'seconds', 'front_rms', 'height_rms']
     with open(os.path.join(a.out, a.prefix + '.csv'), 'w') as f:
@@ -191,9 +200,12 @@ def main():
           ('set', 'parameter', 'value', 'N', 'result', 'dissip', 'front', 'height'))
     for c in cells:
         print('%-13s %-14s %-6s %-4d %-58s %7.3f %6s %6s' % (
-            c['set'], c['parameter'], c['value'], c['N'], describe(c)[:58], c['dissipated'],
+            c['set'], c['parameter'], c['value'] + (' +' if c['entries'] else ''), c['N'],
+            describe(c)[:58], c['dissipated'],
             '%.3f' % c['front_rms'] if c['front_rms'] != '' else '-',
             '%.4f' % c['height_rms'] if c['height_rms'] != '' else '-'))
+        if c['entries']:
+            print('%42s with: %s' % ('', c['entries']))
         if not c['stable'] and c['cause']:
             print('%42s cause: %s' % ('', c['cause']))
 
@@ -210,7 +222,8 @@ def main():
             ok = False
             continue
         c = match[0]
-        good = c['stable'] if want == 'stable' else (not c['stable'] and c['failure'] == want)
+        good = (c['stable'] if want == 'stable' else
+                not c['stable'] and c['failure_time'] != '' and want in ('fail', c['failure']))
         print('expect %s:%s:%s %s: %s -> %s' % (s, p, v, want, describe(c), 'ok' if good else 'WRONG'))
         ok = ok and good
     if a.maxRise is not None:

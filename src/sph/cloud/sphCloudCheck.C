@@ -27,7 +27,6 @@ Foam::string Foam::sphCloud::likelyCause
     OStringStream os;
     const scalar c0 = params_.c0;
     const scalar mach = max(maxMachRun_, s.maxSpeed/c0);
-    bool found = false;
 
     if (nSteps_ == 0)
     {
@@ -36,6 +35,11 @@ Foam::string Foam::sphCloud::likelyCause
             << " and the start time's lagrangian files)" << nl;
         return os.str();
     }
+    // Candidates in order of likelihood. A step above its limit, or
+    // coefficients above the largest the stability map found stable with
+    // every wall model and formulation, come first: an unstable step blows
+    // the speeds up too, and the Mach number says nothing then
+    bool stepCause = false;
     if (stepLimit_ > 0 && lastDt_ > 1.05*stepLimit_)
     {
         os  << "    - the time step " << lastDt_ << " s is "
@@ -43,18 +47,31 @@ Foam::string Foam::sphCloud::likelyCause
             << stepLimit_ << " s (acoustic, force and viscous, eq. 10):"
             << " a fixed deltaT (adjustTimeStep no) or a maxDeltaT in"
             << " controlDict overrides it; set adjustTimeStep yes" << nl;
-        found = true;
+        stepCause = true;
     }
-    // An unstable step blows the speeds up too: the Mach number says
-    // nothing then
-    if (!found && (mach > 0.3 || failure == "speed limit"))
+    if (acousticCoeff_ > 0.4 || forceCoeff_ > 0.4)
     {
-        os  << "    - c0 = " << c0 << " m/s is too low for this flow: it"
+        os  << "    - timeStep acousticCoeff " << acousticCoeff_
+            << ", forceCoeff " << forceCoeff_ << ": above 0.4, the largest"
+            << " stable on the dam break with every wall model and"
+            << " formulation (doc/stability.md)" << nl;
+        stepCause = true;
+    }
+    bool found = stepCause;
+    // An impact at Mach M compresses the water by about M (the water
+    // hammer rho0 c0 u): at a density stop the Mach number reached is
+    // compared with the stop's limit
+    if
+    (
+        !stepCause
+     && (mach > min(0.3, maxDensityVariation_) || failure == "speed limit")
+    )
+    {
+        os  << "    - c0 = " << c0 << " m/s may be too low for this flow: it"
             << " reached Mach " << mach << " (max|U| " << mach*c0
-            << " m/s); weak compressibility needs Mach below about 0.1:"
-            << " c0 >= 10 max|U| (TaitCoeffs c0, or a smaller"
-            << " densityVariation)" << nl;
-        found = true;
+            << " m/s); an impact at Mach M compresses the water by about M,"
+            << " and weak compressibility needs M below about 0.1: c0 >= 10"
+            << " max|U| (TaitCoeffs c0, or a smaller densityVariation)" << nl;
     }
     if (failure == "leak" && nSteps_ <= 1)
     {
@@ -75,7 +92,8 @@ Foam::string Foam::sphCloud::likelyCause
     }
     if (!found)
     {
-        os  << "    - an instability of the scheme at these settings:"
+        os  << "    - " << (os.str().empty() ? "" : "or ")
+            << "an instability of the scheme at these settings:"
             << " smaller timeStep coefficients, artificial viscosity or"
             << " density diffusion (doc/stability.md maps the stable"
             << " ranges)" << nl;
