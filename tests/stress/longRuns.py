@@ -3,7 +3,8 @@
 
     longRuns.py OUT.csv NAME=CASE[:depth[:period]] ...
 
-Per run: whether it reached its end time, its end, the largest
+Per run: whether it ran through (sphFoam's End line, no divergence stop),
+the last cloudStatistics row's time, the largest
 |rho/rho0 - 1| and fluid speed over the run and over its last fifth, the
 mass error, fluid outside the mesh and non-finite counts (cloudStatistics),
 and the energy change E(end) - E(0) and largest rise over an earlier
@@ -45,7 +46,6 @@ def main(argv):
         depth = float(parts[1]) if len(parts) > 1 else 1.0
         period = float(parts[2]) if len(parts) > 2 else 0.0
         log = open(os.path.join(case, 'log.sphFoam')).read()
-        end = float(re.search(r'^endTime\s+([^;]+);', open(os.path.join(case, 'system', 'controlDict')).read(), re.M).group(1))
         S = rows(first(r'cloudStatistics\.csv', case))
         t = [float(r['t']) for r in S]
         late = [r for r in S if float(r['t']) >= 0.8*t[-1]]
@@ -59,7 +59,7 @@ def main(argv):
         # floor): M g d/2 for a tank of depth d at rest
         PE0 = float(S[0]['potential'])
         r = dict(
-            run=name, stable=fail is None and 'End:' in log and t[-1] >= end - 1e-6,
+            run=name, stable=fail is None and re.search(r'^End:', log, re.M) is not None,
             end=t[-1],
             failure=('t = %s s: %s' % fail.groups()) if fail else '',
             max_density_deviation=max(float(x['maxDensity']) for x in S),

@@ -49,7 +49,8 @@ Usage
     read or generated at the start time, stops the run with a diagnosis
     (the particle, the quantity, the likely cause) when a fluid particle
     has a non-finite position, velocity or density, has left the mesh
-    (through a wall: outside its bounding box, or in no cell at the start),
+    through a wall (outside its bounding box; a leak through a wall inside
+    the box, e.g. a slope, is counted by cloudStatistics at its rows),
     moves faster than maxMach c0, or has |rho/rho0 - 1| above
     maxDensityVariation. The last written time is kept and sphFoam exits
     with a non-zero status.
@@ -218,8 +219,7 @@ class sphCloud
         void reorder();
 
         //- Stop with a diagnosis if the state is not finite, has leaked
-        //  or diverged (sphCloudCheck.C); at the start time (no step yet)
-        //  also fluid in no mesh cell
+        //  or diverged (sphCloudCheck.C); also on the start time's state
         void checkState() const;
 
         //- What probably made the run fail, for checkState's message

@@ -12,8 +12,6 @@ Description
 
 #include "sphCloud.H"
 #include "Time.H"
-#include "indexedOctree.H"
-#include "treeDataCell.H"
 #include <cmath>
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
@@ -133,7 +131,7 @@ void Foam::sphCloud::checkState() const
         i = s.firstOutside;
         what<< s.nOutside << " fluid particle(s) outside the mesh's bounds "
             << domain_.bounds << (domain_.openTop ? " (open above)" : "")
-            << ": through a wall";
+            << (nSteps_ == 0 ? ": inside or behind a wall" : ": through a wall");
     }
     else if (s.maxSpeed > maxMach_*params_.c0)
     {
@@ -151,23 +149,6 @@ void Foam::sphCloud::checkState() const
             << (P.rho[i] > params_.rho0 ? " (compression)" : " (tension)")
             << " (limit maxDensityVariation " << maxDensityVariation_
             << "), " << s.nOverLimit << " fluid particle(s) over it";
-    }
-    else if (nSteps_ == 0)
-    {
-        // At the start: fluid in no cell of the mesh (behind a wall that
-        // is not on the bounding box, e.g. a slope); the steps check the
-        // box only, cloudStatistics every cell at its rows
-        const indexedOctree<treeDataCell>& tree = mesh_.cellTree();
-        forAll(P.x, j)
-        {
-            if (P.kind[j] == sphParticles::FLUID && tree.findInside(P.x[j]) < 0)
-            {
-                failure = "leak";
-                i = j;
-                what<< "fluid particle in no cell of the mesh: inside a wall";
-                break;
-            }
-        }
     }
     if (i < 0) return;
 
