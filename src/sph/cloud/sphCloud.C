@@ -256,7 +256,10 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     }
     domain_ = sphCloudSurvey::domain
     (
-        mesh.bounds(), params_.g, dict_.getOrDefault<bool>("openTop", true)
+        mesh.boundaryMesh(),
+        dict_.found("walls")
+      ? dict_.subDict("walls").get<wordList>("patches") : wordList(),
+        params_.g, dict_.getOrDefault<bool>("openTop", true)
     );
     if (motion_)
     {

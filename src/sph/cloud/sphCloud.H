@@ -49,8 +49,8 @@ Usage
     read or generated at the start time, stops the run with a diagnosis
     (the particle, the quantity, the likely cause) when a fluid particle
     has a non-finite position, velocity or density, has left the mesh
-    through a wall (outside its bounding box; a leak through a wall inside
-    the box, e.g. a slope, is counted by cloudStatistics at its rows),
+    through a wall (outside its bounding box, or behind a wall patch's
+    plane within the patch's bounding box: a slope),
     moves faster than maxMach c0, or has |rho/rho0 - 1| above
     maxDensityVariation. The last written time is kept and sphFoam exits
     with a non-zero status.

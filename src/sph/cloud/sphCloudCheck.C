@@ -129,8 +129,10 @@ void Foam::sphCloud::checkState() const
     {
         failure = "leak";
         i = s.firstOutside;
-        what<< s.nOutside << " fluid particle(s) outside the mesh's bounds "
-            << domain_.bounds << (domain_.openTop ? " (open above)" : "")
+        what<< s.nOutside << " fluid particle(s) outside the mesh (its bounds "
+            << domain_.bounds << (domain_.openTop ? ", open above," : "")
+            << " or behind one of " << domain_.walls.size()
+            << " wall patch(es))"
             << (nSteps_ == 0 ? ": inside or behind a wall" : ": through a wall");
     }
     else if (s.maxSpeed > maxMach_*params_.c0)

@@ -6,6 +6,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "sphCloudSurvey.H"
+#include "polyMesh.H"
+#include "SubField.H"
 #include <cmath>
 
 #ifdef _OPENMP
@@ -33,8 +35,39 @@ Foam::sphCloudSurvey::domain::domain
 }
 
 
+Foam::sphCloudSurvey::domain::domain
+(
+    const polyBoundaryMesh& patches,
+    const wordList& wallNames,
+    const vector& g,
+    const bool openTop
+)
+:
+    domain(patches.mesh().bounds(), g, openTop)
+{
+    for (const word& name : wallNames)
+    {
+        const label patchi = patches.findPatchID(name);
+        if (patchi < 0 || patches[patchi].empty()) continue;
+        const polyPatch& pp = patches[patchi];
+        const vector area = sum(pp.faceAreas());
+        if (mag(area) < VSMALL) continue;
+        boundBox bb(pp.localPoints(), false);
+        bb.inflate(1e-9);
+        walls.append(wallPlane{pp.faceCentres()[0], area/mag(area), bb});
+    }
+}
+
+
 bool Foam::sphCloudSurvey::domain::outside(const point& x) const
 {
+    for (const wallPlane& w : walls)
+    {
+        if (w.bounds.contains(x) && ((x - w.origin) & w.normal) > 0)
+        {
+            return true;
+        }
+    }
     if (bounds.contains(x)) return false;
     if (!openTop) return true;
 

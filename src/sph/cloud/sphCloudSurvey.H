@@ -18,7 +18,8 @@ Description
       with it, and how many fluid particles exceed a density limit;
     - the fastest fluid particle;
     - fluid outside the domain (a leak through a wall): outside the mesh's
-      bounding box, except above its top when the top is open;
+      bounding box, except above its top when the top is open, or behind
+      a wall patch's plane within the patch's bounding box;
     - the fluid's kinetic energy sum m |U|^2/2 and potential energy
       sum -m g.x (the elastic energy needs the equation of state: it is
       summed where it is needed, cloudStatistics' rows).
@@ -37,6 +38,7 @@ SourceFiles
 
 #include "sphParticles.H"
 #include "boundBox.H"
+#include "polyBoundaryMesh.H"
 
 namespace Foam
 {
@@ -44,16 +46,38 @@ namespace Foam
 struct sphCloudSurvey
 {
     //- Where fluid may be: the mesh's bounding box, open above its top
-    //  ("up" against the largest component of gravity) when openTop
+    //  ("up" against the largest component of gravity) when openTop, and
+    //  in front of every wall patch (a slope inside the box)
     struct domain
     {
+        //- A planar wall patch: a point of it, its outward normal and the
+        //  bounding box of its faces (behind the plane within the box is
+        //  inside the wall)
+        struct wallPlane
+        {
+            point origin;
+            vector normal;
+            boundBox bounds;
+        };
+
         boundBox bounds;
         direction up = 1;
         bool upIsPositive = true;
         bool openTop = true;
+        List<wallPlane> walls;
 
         domain() = default;
         domain(const boundBox& meshBounds, const vector& g, const bool openTop);
+
+        //- The same with the wall patches of these names (unknown names
+        //  are skipped: the generator has refused them)
+        domain
+        (
+            const polyBoundaryMesh& patches,
+            const wordList& wallNames,
+            const vector& g,
+            const bool openTop
+        );
 
         //- Whether a fluid particle at x has left the domain
         bool outside(const point& x) const;

@@ -55,10 +55,17 @@ Foam::sphCloudSurvey Foam::functionObjects::cloudStatistics::sweep
 ) const
 {
     const sphParameters& par = cloud.parameters();
+    const dictionary* walls = cloud.dict().findDict("walls");
     return sphCloudSurvey
     (
         cloud.particles(), par.rho0, densityLimit_,
-        sphCloudSurvey::domain(mesh_.bounds(), par.g, openTop_), par.g
+        sphCloudSurvey::domain
+        (
+            mesh_.boundaryMesh(),
+            walls ? walls->get<wordList>("patches") : wordList(),
+            par.g, openTop_
+        ),
+        par.g
     );
 }
 
