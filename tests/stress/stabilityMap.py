@@ -35,6 +35,8 @@ validation = os.path.join(here, '..', '..', 'data', 'validation')
 SWEEP_ORDER = ['acousticCoeff', 'c0', 'xsph', 'hdx', 'N']
 SWEEP_LABEL = {'acousticCoeff': 'acoustic Ca', 'c0': 'c0 / sqrt(gH)', 'xsph': 'XSPH epsilon',
                'hdx': 'h/dx', 'N': 'resolution a/N'}
+# Each set's own value of a sweep's parameter, where its base cell is drawn
+# (run's isBase skips these values; the two lists change together)
 BASE = {'acousticCoeff': {'*': '0.25'}, 'c0': {'paper': '14.1', '*': '10'},
         'xsph': {'*': '0.03'}, 'hdx': {'*': '1.3'}}
 

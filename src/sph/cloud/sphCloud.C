@@ -464,32 +464,13 @@ void Foam::sphCloud::evolve()
 }
 
 
-Foam::scalar Foam::sphCloud::maxSpeed() const
-{
-    scalar u2 = 0;
-    forAll(particles_.U, i)
-    {
-        if (particles_.kind[i] == sphParticles::FLUID)
-        {
-            u2 = max(u2, magSqr(particles_.U[i]));
-        }
-    }
-    return Foam::sqrt(u2);
-}
-
-
-Foam::scalar Foam::sphCloud::maxDensityDeviation() const
-{
-    return sphCloudSurvey
-    (
-        particles_, params_.rho0, GREAT, domain_, params_.g
-    ).maxDensityDeviation;
-}
-
-
 void Foam::sphCloud::report(Ostream& os) const
 {
+    const sphCloudSurvey s
+    (
+        particles_, params_.rho0, maxDensityVariation_, domain_, params_.g
+    );
     os  << "particles " << particles_.size()
-        << "  max|U| " << maxSpeed()
-        << "  max|rho/rho0-1| " << maxDensityDeviation();
+        << "  max|U| " << s.maxSpeed
+        << "  max|rho/rho0-1| " << s.maxDensityDeviation;
 }

@@ -260,6 +260,9 @@ public:
         //- Gravity felt now: constant/g, less a frameAcceleration
         const vector& gravity() const { return g_; }
 
+        //- Where the fluid may be: the leak check's mesh bounds and walls
+        const sphCloudSurvey::domain& domain() const { return domain_; }
+
         //- Prescribed wall motion, null when every wall is fixed
         const wallMotion* motion() const { return motion_.get(); }
         label nSteps() const { return nSteps_; }
@@ -283,11 +286,8 @@ public:
         //  integrator step, or acoustic sub-steps filling the advection step
         void evolve();
 
-        //- Log line: particles, max |U|, max |rho/rho0 - 1|
+        //- Log line: particles, max |U|, max |rho/rho0 - 1| (one survey)
         void report(Ostream& os) const;
-
-        scalar maxSpeed() const;
-        scalar maxDensityDeviation() const;
 
     // IO
 

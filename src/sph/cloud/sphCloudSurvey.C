@@ -16,12 +16,13 @@ License
 
 Foam::sphCloudSurvey::domain::domain
 (
-    const boundBox& meshBounds,
+    const polyBoundaryMesh& patches,
+    const wordList& wallNames,
     const vector& g,
     const bool openTop
 )
 :
-    bounds(meshBounds),
+    bounds(patches.mesh().bounds()),
     up(0),
     upIsPositive(true),
     openTop(openTop && mag(g) > 0)
@@ -32,19 +33,7 @@ Foam::sphCloudSurvey::domain::domain
         if (mag(g[d]) > mag(g[up])) up = d;
     }
     upIsPositive = g[up] < 0;
-}
 
-
-Foam::sphCloudSurvey::domain::domain
-(
-    const polyBoundaryMesh& patches,
-    const wordList& wallNames,
-    const vector& g,
-    const bool openTop
-)
-:
-    domain(patches.mesh().bounds(), g, openTop)
-{
     for (const word& name : wallNames)
     {
         const label patchi = patches.findPatchID(name);
@@ -61,14 +50,18 @@ Foam::sphCloudSurvey::domain::domain
 
 bool Foam::sphCloudSurvey::domain::outside(const point& x) const
 {
-    for (const wallPlane& w : walls)
+    if (bounds.contains(x))
     {
-        if (w.bounds.contains(x) && ((x - w.origin) & w.normal) > 0)
+        // Inside the box: behind a wall (a slope) within its faces' box
+        for (const wallPlane& w : walls)
         {
-            return true;
+            if (w.bounds.contains(x) && ((x - w.origin) & w.normal) > 0)
+            {
+                return true;
+            }
         }
+        return false;
     }
-    if (bounds.contains(x)) return false;
     if (!openTop) return true;
 
     // Spray above an open top has not gone through a wall

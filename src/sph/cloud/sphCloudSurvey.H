@@ -67,10 +67,9 @@ struct sphCloudSurvey
         List<wallPlane> walls;
 
         domain() = default;
-        domain(const boundBox& meshBounds, const vector& g, const bool openTop);
 
-        //- The same with the wall patches of these names (unknown names
-        //  are skipped: the generator has refused them)
+        //- The mesh's bounds and the wall patches of these names (unknown
+        //  names are skipped: the generator has refused them)
         domain
         (
             const polyBoundaryMesh& patches,

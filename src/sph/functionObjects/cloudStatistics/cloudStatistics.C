@@ -55,17 +55,15 @@ Foam::sphCloudSurvey Foam::functionObjects::cloudStatistics::sweep
 ) const
 {
     const sphParameters& par = cloud.parameters();
-    const dictionary* walls = cloud.dict().findDict("walls");
+    if (!domain_)
+    {
+        // The cloud's leak domain, with this object's own openTop
+        domain_.reset(new sphCloudSurvey::domain(cloud.domain()));
+        domain_->openTop = openTop_ && mag(par.g) > 0;
+    }
     return sphCloudSurvey
     (
-        cloud.particles(), par.rho0, densityLimit_,
-        sphCloudSurvey::domain
-        (
-            mesh_.boundaryMesh(),
-            walls ? walls->get<wordList>("patches") : wordList(),
-            par.g, openTop_
-        ),
-        par.g
+        cloud.particles(), par.rho0, densityLimit_, *domain_, par.g
     );
 }
 
@@ -112,6 +110,7 @@ bool Foam::functionObjects::cloudStatistics::read(const dictionary& dict)
 {
     sphCloudFunctionObject::read(dict);
     openTop_ = dict.getOrDefault<bool>("openTop", true);
+    domain_.clear();
     densityLimit_ = sphCheck::inRange<scalar>(dict, "densityLimit", 0, 1, 0.03);
     return true;
 }

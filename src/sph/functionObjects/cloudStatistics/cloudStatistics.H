@@ -93,6 +93,9 @@ class cloudStatistics
     bool openTop_;
     scalar densityLimit_;
 
+    //- Where fluid may be, built from the cloud's at the first sweep
+    mutable autoPtr<sphCloudSurvey::domain> domain_;
+
     //- Time index of the last sweep and the fluid mass it found
     label sweepIndex_;
     scalar mass_;

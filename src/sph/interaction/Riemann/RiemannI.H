@@ -34,13 +34,6 @@ void Foam::Riemann
 }
 
 
-/*---------------------------------------------------------------------------*\
-  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
--------------------------------------------------------------------------------
-License
-    GNU General Public License v3 or later, as OpenFOAM.
-\*---------------------------------------------------------------------------*/
-
 template
 <
     class Kernel, class Viscosity, class Xsph, class WallForce,
