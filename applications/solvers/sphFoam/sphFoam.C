@@ -22,6 +22,12 @@ Usage
         sphFoam [-case dir]
     \endverbatim
 
+    In parallel (doc/parallel.md): decomposePar, then
+    \verbatim
+        mpirun -np N sphFoam -parallel
+        sphReconstructPar            # the cloud; reconstructPar -noLagrangian
+    \endverbatim                     # for mesh fields
+
     Threads: OMP_NUM_THREADS. Restart: startFrom latestTime in controlDict.
 
     The time step is the cloud's stability limit (constant/sphProperties
@@ -44,6 +50,7 @@ Usage
 #include "fvCFD.H"
 #include "sphCloud.H"
 #include "sphCloudFiles.H"
+#include "sphDecomposition.H"
 #include "clockTime.H"
 
 int main(int argc, char *argv[])
@@ -65,8 +72,9 @@ int main(int argc, char *argv[])
     // Before Time reads the start time, so that latestTime finds it
     if (args.found("fallbackToLastComplete"))
     {
-        const fileName caseDir(args.path());
-        sphCloudFiles(caseDir, sphCloud::cloudName(caseDir)).setAsideIncomplete();
+        const fileName caseDir(args.path());   // processorN in parallel
+        sphCloudFiles(caseDir, sphCloud::cloudName(args.globalPath()))
+            .setAsideIncomplete();
     }
 
     #include "createTime.H"
@@ -130,7 +138,7 @@ int main(int argc, char *argv[])
     const scalar loopTime = wallClock.elapsedTime();
     // A particle-step is one force evaluation of one particle: an
     // integrator that evaluates twice per time step counts two
-    const scalar np = cloud.particles().size();
+    const scalar np = cloud.nParticlesGlobal();
     Info<< nl << "End: " << cloud.nSteps() << " steps, "
         << runTime.elapsedCpuTime() << " s CPU, time loop " << loopTime
         << " s wall, " << cloud.nEvaluations() << " force evaluations, "
@@ -140,6 +148,13 @@ int main(int argc, char *argv[])
         << scalar(cloud.nSteps())*np/max(loopTime, VSMALL)
         << " particle-time-steps/s, " << cloud.nAdvectionSteps()
         << " advection steps" << nl << endl;
+    if (cloud.decomposition())
+    {
+        Info<< "Parallel: " << Pstream::nProcs() << " processors, "
+            << cloud.decomposition()->nBalances() << " deals of the bins, "
+            << cloud.decomposition()->nMigrated() << " particle migrations"
+            << nl << endl;
+    }
 
     return 0;
 }

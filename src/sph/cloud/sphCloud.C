@@ -10,6 +10,7 @@ License
 #include "sphCloudSurvey.H"
 #include "particleGenerator.H"
 #include "vtpSeriesWriter.H"
+#include "sphDecomposition.H"
 #include "uniformDimensionedFields.H"
 #include "Time.H"
 #include "IFstream.H"
@@ -46,7 +47,7 @@ void Foam::sphCloud::readResolution()
     params_.h = hdx*params_.dx;
     params_.nDim = mesh_.nSolutionD();
 
-    const boundBox bb(mesh_.points(), false);
+    const boundBox bb(mesh_.points(), true);
     if (params_.dx > 0.5*cmptMax(bb.span()))
     {
         FatalIOErrorInFunction(dict_)
@@ -97,12 +98,12 @@ void Foam::sphCloud::readResolution()
 }
 
 
-void Foam::sphCloud::generate()
+void Foam::sphCloud::generate(const fvMesh& mesh)
 {
     Info<< "sphCloud " << name() << ": generating particles at spacing "
         << params_.dx << endl;
 
-    particleGenerator gen(mesh_, params_.dx);
+    particleGenerator gen(mesh, params_.dx);
 
     if (!dict_.found("fluid"))
     {
@@ -136,8 +137,29 @@ void Foam::sphCloud::evaluate(const scalar t)
     {
         g_ = frame_->gravity(params_.g, t);
     }
+    if (!neighbours_->valid(particles_, 0))
+    {
+        if (!midStep_)
+        {
+            rebuild();
+        }
+        else if (decomp_)
+        {
+            // The ghosts were chosen for the lists' reach: moving further
+            // inside a step than the start-of-step check allowed for
+            FatalErrorInFunction
+                << "Particles moved more than half the neighbour skin ("
+                << neighbourSkin_ << " h) within one step at time "
+                << time().timeName() << ": the ghosts may be incomplete."
+                << " Increase neighbourSkin in " << dict_.name()
+                << exit(FatalError);
+        }
+        else
+        {
+            neighbours_->build(particles_);
+        }
+    }
     eos_->pressure(particles_.rho, particles_.p);
-    neighbours_->update(particles_);
     boundary_->correct
     (
         particles_, *neighbours_, *eos_, g_, motion_.get(), t
@@ -155,23 +177,52 @@ void Foam::sphCloud::evaluate(const scalar t)
 
 void Foam::sphCloud::reorder()
 {
-    search_->build(particles_.x);
-    // 3D: Morton order of the cells (2D keeps the row order its validated
-    // results were obtained with; a row of cells fits in cache there)
-    const labelList order
-    (
-        params_.nDim == 3
-      ? search_->mortonOrder(particles_.x)
-      : search_->cellOrder()
-    );
-    particles_.reorder(order);
+    reorderDue_ = true;
     neighbours_->invalidate();
-    if (ratesCurrent_)
+}
+
+
+void Foam::sphCloud::rebuild()
+{
+    if (decomp_)
     {
-        // An integrator that reuses the end-of-step rates keeps them
-        sphParticles::permute(rates_.dUdt, order);
-        sphParticles::permute(rates_.drhodt, order);
-        sphParticles::permute(rates_.xsph, order);
+        sphDecomposition::removeGhosts(particles_, rates_);
+        decomp_->migrate(particles_, rates_, ratesCurrent_);
+    }
+    if (reorderDue_)
+    {
+        search_->build(particles_.x);
+        // 3D: Morton order of the cells (2D keeps the row order; a row of
+        // cells fits in cache there)
+        const labelList order
+        (
+            params_.nDim == 3
+          ? search_->mortonOrder(particles_.x)
+          : search_->cellOrder()
+        );
+        particles_.reorder(order);
+        if (ratesCurrent_)
+        {
+            // An integrator that reuses the end-of-step rates keeps them
+            sphParticles::permute(rates_.dUdt, order);
+            sphParticles::permute(rates_.drhodt, order);
+            sphParticles::permute(rates_.xsph, order);
+        }
+        reorderDue_ = false;
+    }
+    if (decomp_)
+    {
+        decomp_->buildHalo(particles_, rates_);
+    }
+    neighbours_->build(particles_);
+}
+
+
+void Foam::sphCloud::refreshGhosts()
+{
+    if (decomp_)
+    {
+        decomp_->refresh(particles_);
     }
 }
 
@@ -180,7 +231,7 @@ void Foam::sphCloud::reorder()
 
 Foam::sphCloud::sphCloud(const fvMesh& mesh)
 :
-    cloud(mesh, cloudName(mesh.time().path())),
+    cloud(mesh, cloudName(mesh.time().globalPath())),
     mesh_(mesh),
     dict_
     (
@@ -191,6 +242,10 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
         )
     ),
     ratesCurrent_(false),
+    reorderDue_(true),
+    midStep_(false),
+    uMaxAll_(0),
+    aMaxAll_(0),
     g_(Zero),
     wallLayers_(0),
     reorderInterval_(20),
@@ -216,13 +271,14 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     }
     params_.g = g_;
 
-    const bool restart = readParticles();
-    if (!restart)
+    const bool restart =
+        Pstream::parRun() ? readOrGenerateParallel() : readParticles();
+    if (!restart && !Pstream::parRun())
     {
-        generate();
+        generate(mesh_);
     }
 
-    if (particles_.count(sphParticles::FLUID) == 0)
+    if (returnReduce(particles_.count(sphParticles::FLUID), sumOp<label>()) == 0)
     {
         FatalIOErrorInFunction(dict_)
             << "No fluid particles in cloud " << name() << " at time "
@@ -275,16 +331,19 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     }
     eos_->pressure(particles_.rho, particles_.p);
 
-    const bool haveWalls = particles_.count(sphParticles::FLUID) < particles_.size();
+    const bool haveWalls =
+        returnReduce(particles_.count(sphParticles::FLUID), sumOp<label>())
+      < nParticlesGlobal();
     boundary_ = wallBoundary::New(dict_, mesh_, params_, *kernel_);
     densityReinit_ = densityReinitialisation::New(dict_, *kernel_, params_.rho0);
     interaction_ = sphInteraction::New(dict_, params_, kernel_->type(), haveWalls);
     eos_->checkViscousBound(interaction_->nu(), params_.fluidHeight);
     integrator_ = sphTimeIntegration::New(dict_);
 
-    // Grid over the mesh and the wall layers behind it
-    boundBox bb(mesh.points(), false);
-    bb.add(boundBox(particles_.x, false));
+    // Grid over the mesh and the wall layers behind it, of all processors:
+    // one lattice, so that serial and parallel runs sweep alike
+    boundBox bb(mesh.points(), true);
+    bb.add(boundBox(particles_.x, true));
     bb.inflate(1e-6);
     search_.reset
     (
@@ -299,16 +358,37 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
         )
     );
     rates_.setSize(particles_.size());
+    if (Pstream::parRun())
+    {
+        // Bins of the neighbour lists' cells: the same lattice
+        decomp_.reset
+        (
+            new sphDecomposition
+            (
+                mesh, dict_, bb,
+                interaction_->radius() + neighbourSkin_*params_.h,
+                mesh.solutionD()
+            )
+        );
+        decomp_->decompose(particles_);
+    }
 
     vtp_.reset(new vtpSeriesWriter(mesh.time(), name()));
 
-    Info<< "sphCloud " << name() << ": " << particles_.size() << " particles ("
-        << particles_.count(sphParticles::FLUID) << " fluid, "
-        << particles_.count(sphParticles::WALL) << " wall, "
-        << particles_.count(sphParticles::MOVING_WALL) << " moving wall), "
+    auto global = [this](const sphParticles::kindType k)
+    {
+        return returnReduce(particles_.count(k), sumOp<label>());
+    };
+    Info<< "sphCloud " << name() << ": " << nParticlesGlobal()
+        << " particles (" << global(sphParticles::FLUID) << " fluid, "
+        << global(sphParticles::WALL) << " wall, "
+        << global(sphParticles::MOVING_WALL) << " moving wall), "
         << params_.nDim << "D, dx " << params_.dx << ", h " << params_.h
         << ", kernel " << kernel_->type() << ", c0 " << params_.c0
         << ", " << bytesPerParticle() << " bytes/particle" << nl << endl;
+
+    // Owned particles sorted, ghosts shipped (parallel), lists built
+    rebuild();
 
     // Nothing enters the time loop that would stop it at once: a
     // non-finite field or fluid inside a wall read at a restart
@@ -316,7 +396,6 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
 
     if (!restart)
     {
-        reorder();
         write();
     }
 }
@@ -335,20 +414,32 @@ Foam::Pair<Foam::scalar> Foam::sphCloud::stepLimits(const scalar t)
         evaluate(t);
     }
 
-    // One sweep for both limits
-    const label n = particles_.size();
+    // One sweep for both limits, over the owned particles; the inputs of
+    // dt are reduced, not dt, so that every processor computes the serial
+    // run's dt
+    const label n = particles_.nOwned();
     const UList<label>& kind = particles_.kind;
-    scalar rhoMax = 0, f2Max = 0, u2Max = 0;
-    #pragma omp parallel for schedule(static) reduction(max: rhoMax, f2Max, u2Max)
+    scalar rhoMax = 0, f2Max = 0, u2Max = 0, u2All = 0;
+    #pragma omp parallel for schedule(static) \
+        reduction(max: rhoMax, f2Max, u2Max, u2All)
     for (label i = 0; i < n; ++i)
     {
+        const scalar u2 = magSqr(particles_.U[i]);
+        u2All = max(u2All, u2);
         if (kind[i] == sphParticles::FLUID)
         {
             rhoMax = max(rhoMax, particles_.rho[i]);
             f2Max = max(f2Max, magSqr(rates_.dUdt[i]));
-            u2Max = max(u2Max, magSqr(particles_.U[i]));
+            u2Max = max(u2Max, u2);
         }
     }
+    vector maxima(rhoMax, f2Max, u2Max);
+    reduce(maxima, maxOp<vector>());
+    rhoMax = maxima.x();
+    f2Max = maxima.y();
+    u2Max = maxima.z();
+    uMaxAll_ = Foam::sqrt(returnReduce(u2All, maxOp<scalar>()));
+    aMaxAll_ = Foam::sqrt(f2Max);
 
     maxMachRun_ = max(maxMachRun_, Foam::sqrt(u2Max)/params_.c0);
 
@@ -387,10 +478,18 @@ void Foam::sphCloud::acousticStep(const scalar t0, const scalar dt)
 {
     // Moving walls at each stage time of the integrator and at the end;
     // the wall model constrains the wall state after each stage
+    // Lists (and ghosts) that last the step, or rebuilt now: every
+    // processor decides alike, so that a serial run rebuilds at the same
+    // steps
+    if (!neighbours_->valid(particles_, 2*dt*uMaxAll_ + sqr(dt)*aMaxAll_))
+    {
+        rebuild();
+    }
     if (!ratesCurrent_)
     {
         evaluate(t0);
     }
+    midStep_ = true;
     integrator_->advance
     (
         particles_, rates_,
@@ -398,15 +497,18 @@ void Foam::sphCloud::acousticStep(const scalar t0, const scalar dt)
         {
             boundary_->constrain(particles_);
             if (motion_) motion_->move(particles_, t0 + tau);
+            refreshGhosts();
             evaluate(t0 + tau);
         },
         dt
     );
+    midStep_ = false;
     boundary_->constrain(particles_);
     if (motion_)
     {
         motion_->move(particles_, t0 + dt);
     }
+    refreshGhosts();
     ratesCurrent_ = integrator_->endRatesCurrent();
     lastDt_ = dt;
     ++nSteps_;
@@ -414,8 +516,9 @@ void Foam::sphCloud::acousticStep(const scalar t0, const scalar dt)
 
     if (densityReinit_->due(stepIndex_))
     {
-        search_->build(particles_.x);
+        search_->buildSorted(particles_.x, particles_.origId);
         densityReinit_->correct(particles_, *search_);
+        refreshGhosts();
         ratesCurrent_ = false;
     }
     checkState();
@@ -426,6 +529,7 @@ void Foam::sphCloud::evolve()
 {
     const scalar t1 = time().value();
     const scalar t0 = t1 - time().deltaTValue();
+    const label stepBefore = stepIndex_;
 
     if (advectionCoeff_ > 0)
     {
@@ -453,6 +557,18 @@ void Foam::sphCloud::evolve()
         }
     }
 
+    // Load balance: checked when the step count passes a multiple of the
+    // interval; a new deal takes effect at the next rebuild that is due
+    // anyway (the same steps as a serial run's: the same sums)
+    if (decomp_)
+    {
+        const label every = decomp_->balanceInterval();
+        if (stepIndex_/every != stepBefore/every)
+        {
+            decomp_->balance(particles_, (stepIndex_/every)*every);
+        }
+    }
+
     // A run restarted from this time starts with new neighbour lists and
     // rates evaluated at the written state: so does this run, and the two
     // stay bitwise equal (the summation order follows the lists)
@@ -470,7 +586,31 @@ void Foam::sphCloud::report(Ostream& os) const
     (
         particles_, params_.rho0, maxDensityVariation_, domain_, params_.g
     );
-    os  << "particles " << particles_.size()
-        << "  max|U| " << s.maxSpeed
-        << "  max|rho/rho0-1| " << s.maxDensityDeviation;
+    os  << "particles " << nParticlesGlobal()
+        << "  max|U| " << returnReduce(s.maxSpeed, maxOp<scalar>())
+        << "  max|rho/rho0-1| "
+        << returnReduce(s.maxDensityDeviation, maxOp<scalar>());
+}
+
+
+Foam::label Foam::sphCloud::nParticlesGlobal() const
+{
+    return returnReduce(particles_.nOwned(), sumOp<label>());
+}
+
+
+bool Foam::sphCloud::samplesAt(const point& p) const
+{
+    return !decomp_ || decomp_->owns(p);
+}
+
+
+void Foam::sphCloud::requireMeshHalo()
+{
+    if (decomp_ && decomp_->requireMeshHalo(mesh_))
+    {
+        // At the positions the lists were built at (the function objects
+        // are made at the start): the same lists, the same sums
+        rebuild();
+    }
 }

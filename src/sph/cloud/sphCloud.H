@@ -102,6 +102,7 @@ SourceFiles
     sphCloudFiles.C
     sphCloudMemory.C
     sphCloudCheck.C
+    sphCloudParallel.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -130,6 +131,7 @@ namespace Foam
 {
 
 class vtpSeriesWriter;
+class sphDecomposition;
 
 class sphCloud
 :
@@ -154,6 +156,20 @@ class sphCloud
     autoPtr<vtpSeriesWriter> vtp_;
     autoPtr<wallMotion> motion_;
     autoPtr<frameAcceleration> frame_;
+
+    //- Ownership, ghosts and balance of a parallel run (null in serial)
+    autoPtr<sphDecomposition> decomp_;
+
+    //- The owned particles are sorted by cell at the next rebuild
+    bool reorderDue_;
+
+    //- Inside an integrator step: no rebuild, the integrator holds copies
+    bool midStep_;
+
+    //- Largest speed and acceleration of any particle at the last limits
+    //  (all processors): how far the next step can move them
+    scalar uMaxAll_;
+    scalar aMaxAll_;
 
     //- Gravity felt at the last evaluation: params_.g (constant/g), less
     //  the frame's acceleration of a shaken tank
@@ -191,8 +207,22 @@ class sphCloud
         //- Validated resolution entries of sphProperties
         void readResolution();
 
-        //- Generate the particles, after the memory guard
-        void generate();
+        //- Generate the particles on mesh (the undecomposed one in a
+        //  parallel run), after the memory guard
+        void generate(const fvMesh& mesh);
+
+        //- Parallel start: each processor reads its cloud, or the master
+        //  reads the undecomposed case's cloud or generates it, to be
+        //  distributed (sphCloudParallel.C). True for a restart.
+        bool readOrGenerateParallel();
+
+        //- At a step's start (never inside one): migrate, rebalance and
+        //  sort the owned particles as due, ship the ghosts, build the
+        //  neighbour lists
+        void rebuild();
+
+        //- After the owned particles changed: the ghosts copy them
+        void refreshGhosts();
 
         //- Fatal when the estimated particles exceed maxParticles or need
         //  more memory than the machine has available (sphCloudMemory.C)
@@ -229,6 +259,10 @@ class sphCloud
         //  never written one. Fatal when it is incomplete (sphCloudFiles).
         bool readParticles();
 
+        //- Read the cloud registered as c (this one, or the undecomposed
+        //  case's on the master of a parallel run), complete
+        void readParticles(const cloud& c);
+
 public:
 
     TypeName("sphCloud");
@@ -242,6 +276,31 @@ public:
 
     //- Bytes per particle at the peak: a step plus a write
     static label peakBytesPerParticle();
+
+    //- Read the particles of cloud c at its time (with the initial fluid
+    //  height and step index of its cloudProperties); fatal when a field
+    //  is missing or of another size
+    static void readCloud
+    (
+        const cloud& c,
+        sphParticles& P,
+        scalar& fluidHeight,
+        label& stepIndex
+    );
+
+    //- Write the owned particles of P as cloud c at its time (crash-safe:
+    //  sphCloudFiles), each with its cell in mesh
+    static void writeCloud
+    (
+        const cloud& c,
+        const fvMesh& mesh,
+        const sphParticles& P,
+        const scalar fluidHeight,
+        const label stepIndex,
+        IOstream::streamFormat fmt,
+        IOstream::versionNumber ver,
+        IOstream::compressionType cmp
+    );
 
     //- Read or generate the cloud of the start time
     sphCloud(const fvMesh& mesh);
@@ -275,6 +334,21 @@ public:
 
         //- Neighbour-list builds since the start
         label nNeighbourBuilds() const { return neighbours_->nBuilds(); }
+
+        //- The decomposition of a parallel run, null in serial
+        const sphDecomposition* decomposition() const { return decomp_.get(); }
+
+        //- Does this processor evaluate samples at p: always in serial;
+        //  in parallel the owner of p's bin, which holds every particle
+        //  within the kernel's reach of p
+        bool samplesAt(const point& p) const;
+
+        //- Particles of all processors
+        label nParticlesGlobal() const;
+
+        //- Give the processors the particles about their mesh cells too
+        //  (sphToMesh); collective, outside a step
+        void requireMeshHalo();
 
     // Evolution
 

@@ -102,11 +102,14 @@ Foam::string Foam::sphCloud::likelyCause
 
 void Foam::sphCloud::checkState() const
 {
-    const sphCloudSurvey s
+    sphCloudSurvey s
     (
         particles_, params_.rho0, maxDensityVariation_, domain_, params_.g
     );
     const sphParticles& P = particles_;
+    // Of all processors (the survey is of the owned particles)
+    reduce(s.maxSpeed, maxOp<scalar>());
+    reduce(s.maxDensityDeviation, maxOp<scalar>());
 
     // The first failure in order of severity, and its particle
     word failure;
@@ -152,10 +155,24 @@ void Foam::sphCloud::checkState() const
             << " (limit maxDensityVariation " << maxDensityVariation_
             << "), " << s.nOverLimit << " fluid particle(s) over it";
     }
-    if (i < 0) return;
+    // Collective: the most severe failure of any processor, told by the
+    // lowest processor that has it (FatalError on one processor would
+    // abort the others mid-exchange)
+    const wordList order({"density limit", "speed limit", "leak", "non-finite value"});
+    const label severity = i < 0 ? -1 : order.find(failure);
+    const label worst = returnReduce(severity, maxOp<label>());
+    if (worst < 0) return;
+    const label teller = returnReduce
+    (
+        severity == worst ? Pstream::myProcNo() : Pstream::nProcs(),
+        minOp<label>()
+    );
 
     const bool atStart = nSteps_ == 0;
-    FatalErrorInFunction
+    OStringStream msg;
+    if (Pstream::myProcNo() == teller)
+    {
+        msg
         << (atStart ? "Invalid SPH state" : "SPH run diverged") << " at time "
         << time().timeName() << " (step " << nSteps_ << ", dt " << lastDt_
         << "): " << failure << nl
@@ -169,8 +186,18 @@ void Foam::sphCloud::checkState() const
         << " m/s" << nl
         << "  Likely cause:" << nl << likelyCause(failure, s).c_str()
         << "    The last written time, " << lastWriteTime_ << ", is kept"
-        << (atStart ? "" : ": restart from it after the change") << "."
-        << exit(FatalError);
+        << (atStart ? "" : ": restart from it after the change") << ".";
+    }
+    List<string> told(Pstream::nProcs());
+    told[Pstream::myProcNo()] = msg.str();
+    Pstream::gatherList(told);
+    if (Pstream::master())
+    {
+        FatalErrorInFunction << told[teller].c_str() << exit(FatalError);
+    }
+    // The master's FatalError ends the run (MPI_Abort): wait for it
+    label never = 0;
+    Pstream::scatter(never);
 }
 
 

@@ -38,7 +38,7 @@ namespace
     template<class Type, class ListType>
     void writeField
     (
-        const Foam::sphCloud& c,
+        const Foam::cloud& c,
         const Foam::word& name,
         const ListType& values,
         Foam::IOstream::streamFormat fmt,
@@ -64,7 +64,7 @@ namespace
     }
 
     template<class Type>
-    Foam::IOField<Type> readField(const Foam::sphCloud& c, const Foam::word& name)
+    Foam::IOField<Type> readField(const Foam::cloud& c, const Foam::word& name)
     {
         using namespace Foam;
         IOobject io
@@ -92,12 +92,30 @@ bool Foam::sphCloud::readParticles()
     {
         return false;
     }
+    readParticles(*this);
+    return true;
+}
 
+
+void Foam::sphCloud::readParticles(const cloud& c)
+{
+    readCloud(c, particles_, params_.fluidHeight, stepIndex_);
+}
+
+
+void Foam::sphCloud::readCloud
+(
+    const cloud& c,
+    sphParticles& particles_,
+    scalar& fluidHeight,
+    label& stepIndex
+)
+{
     sphPositionsIO positions
     (
         IOobject
         (
-            "positions", time().timeName(), *this,
+            "positions", c.time().timeName(), c,
             IOobject::MUST_READ, IOobject::NO_WRITE, false
         )
     );
@@ -109,25 +127,27 @@ bool Foam::sphCloud::readParticles()
 
     const pointField x(positions.readPositions());
     const label n = x.size();
-    Info<< "sphCloud " << name() << ": reading " << n << " particles from "
+    Info<< "sphCloud " << c.name() << ": reading " << n << " particles from "
         << positions.objectPath() << endl;
 
-    const IOField<vector> U(readField<vector>(*this, "U"));
-    const IOField<scalar> rho(readField<scalar>(*this, "rho"));
-    const IOField<scalar> m(readField<scalar>(*this, "mass"));
-    const IOField<label> kind(readField<label>(*this, "kind"));
-    const IOField<label> patch(readField<label>(*this, "patch"));
-    const IOField<label> origId(readField<label>(*this, "origId"));
+    const IOField<vector> U(readField<vector>(c, "U"));
+    const IOField<scalar> rho(readField<scalar>(c, "rho"));
+    const IOField<scalar> p(readField<scalar>(c, "p"));
+    const IOField<scalar> m(readField<scalar>(c, "mass"));
+    const IOField<label> kind(readField<label>(c, "kind"));
+    const IOField<label> patch(readField<label>(c, "patch"));
+    const IOField<label> origId(readField<label>(c, "origId"));
 
     if
     (
         U.size() != n || rho.size() != n || m.size() != n
+     || p.size() != n
      || kind.size() != n || patch.size() != n || origId.size() != n
     )
     {
         FatalErrorInFunction
-            << "Particle fields of cloud " << name() << " at time "
-            << time().timeName() << " differ in size from positions ("
+            << "Particle fields of cloud " << c.name() << " at time "
+            << c.time().timeName() << " differ in size from positions ("
             << n << ")" << exit(FatalError);
     }
 
@@ -139,25 +159,26 @@ bool Foam::sphCloud::readParticles()
     particles_.kind = kind;
     particles_.patch = patch;
     particles_.origId = origId;
-    particles_.p = Zero;
+    // The written pressure (the wall model's for walls), which a restart
+    // recomputes and sphReconstructPar passes on
+    particles_.p = p;
 
     // The initial fluid height sets c0 and the wall force: keep it, not the
     // height of the fluid now, so that a restart continues the same run
     IOobject propsIO
     (
-        "cloudProperties", time().timeName(),
-        "uniform"/cloud::prefix/name(), db(),
+        "cloudProperties", c.time().timeName(),
+        "uniform"/cloud::prefix/c.name(), c.db(),
         IOobject::MUST_READ, IOobject::NO_WRITE, false
     );
     if (propsIO.typeHeaderOk<IOdictionary>(false))
     {
         const IOdictionary props(propsIO);
-        params_.fluidHeight = props.getOrDefault<scalar>("fluidHeight", 0);
+        fluidHeight = props.getOrDefault<scalar>("fluidHeight", 0);
         // The reorder schedule goes on where it was, so that a restart
         // sums in the order the straight run does
-        stepIndex_ = props.getOrDefault<label>("stepIndex", 0);
+        stepIndex = props.getOrDefault<label>("stepIndex", 0);
     }
-    return true;
 }
 
 
@@ -169,13 +190,35 @@ bool Foam::sphCloud::writeObject
     const bool valid
 ) const
 {
-    const sphParticles& P = particles_;
-    const label n = P.size();
+    writeCloud
+    (
+        *this, mesh_, particles_, params_.fluidHeight, stepIndex_,
+        fmt, ver, cmp
+    );
+    vtp_->write(particles_);
+    lastWriteTime_ = time().timeName();
+    return true;
+}
 
+
+void Foam::sphCloud::writeCloud
+(
+    const cloud& cld,
+    const fvMesh& mesh,
+    const sphParticles& P,
+    const scalar fluidHeight,
+    const label stepIndex,
+    IOstream::streamFormat fmt,
+    IOstream::versionNumber ver,
+    IOstream::compressionType cmp
+)
+{
+    const Time& runTime = cld.time();
+    const label n = P.nOwned();
     // Cell of each particle; wall layers lie outside the mesh
     labelList cells(n);
-    const indexedOctree<treeDataCell>& tree = mesh_.cellTree();
-    const scalar span2 = magSqr(mesh_.bounds().span());
+    const indexedOctree<treeDataCell>& tree = mesh.cellTree();
+    const scalar span2 = magSqr(mesh.bounds().span());
     forAll(cells, i)
     {
         label c = tree.findInside(P.x[i]);
@@ -188,8 +231,8 @@ bool Foam::sphCloud::writeObject
 
     // The marker goes first and comes back last: a cloud rewritten in part
     // is never taken for a complete one
-    const sphCloudFiles files(time().path(), name());
-    const fileName marker(files.markerPath(time().timeName()));
+    const sphCloudFiles files(runTime.path(), cld.name());
+    const fileName marker(files.markerPath(runTime.timeName()));
     if (isFile(marker, false) && !rm(marker))
     {
         FatalErrorInFunction
@@ -201,27 +244,30 @@ bool Foam::sphCloud::writeObject
     (
         IOobject
         (
-            "positions", time().timeName(), *this,
+            "positions", runTime.timeName(), cld,
             IOobject::NO_READ, IOobject::NO_WRITE, false
         ),
-        P.x,
+        SubField<point>(P.x, n),
         cells
     );
     sphIO::writeAtomic(positions, fmt, ver, cmp);
 
-    writeField<vector>(*this, "U", P.U, fmt, ver, cmp);
-    writeField<scalar>(*this, "rho", P.rho, fmt, ver, cmp);
-    writeField<scalar>(*this, "p", P.p, fmt, ver, cmp);
-    writeField<scalar>(*this, "mass", P.m, fmt, ver, cmp);
-    writeField<label>(*this, "kind", P.kind, fmt, ver, cmp);
-    writeField<label>(*this, "patch", P.patch, fmt, ver, cmp);
-    writeField<label>(*this, "origId", P.origId, fmt, ver, cmp);
+    // The owned particles (the ghosts are the other processors')
+    writeField<vector>(cld, "U", SubList<vector>(P.U, n), fmt, ver, cmp);
+    writeField<scalar>(cld, "rho", SubList<scalar>(P.rho, n), fmt, ver, cmp);
+    writeField<scalar>(cld, "p", SubList<scalar>(P.p, n), fmt, ver, cmp);
+    writeField<scalar>(cld, "mass", SubList<scalar>(P.m, n), fmt, ver, cmp);
+    writeField<label>(cld, "kind", SubList<label>(P.kind, n), fmt, ver, cmp);
+    writeField<label>(cld, "patch", SubList<label>(P.patch, n), fmt, ver, cmp);
     writeField<label>
     (
-        *this, "origProcId", labelList(n, Pstream::myProcNo()), fmt, ver, cmp
+        cld, "origId", SubList<label>(P.origId, n), fmt, ver, cmp
+    );
+    writeField<label>
+    (
+        cld, "origProcId", labelList(n, Pstream::myProcNo()), fmt, ver, cmp
     );
 
-    vtp_->write(P);
 
     // Positions format, read by Cloud<passiveParticle> and ParaView; the
     // completeness marker
@@ -229,18 +275,25 @@ bool Foam::sphCloud::writeObject
     (
         IOobject
         (
-            "cloudProperties", time().timeName(),
-            "uniform"/cloud::prefix/name(), db(),
+            "cloudProperties", runTime.timeName(),
+            "uniform"/cloud::prefix/cld.name(), cld.db(),
             IOobject::NO_READ, IOobject::NO_WRITE, false
         )
     );
     props.add("geometry", word("positions"));
-    props.add("fluidHeight", params_.fluidHeight);
-    props.add("stepIndex", stepIndex_);
+    props.add("fluidHeight", fluidHeight);
+    props.add("stepIndex", stepIndex);
     props.add("fields", sphCloudFiles::fieldNames);
-    props.subDictOrAdd("processor0").add("particleCount", n);
+    // Every processor's count, as Cloud::writeCloudUniformProperties
+    labelList counts(Pstream::nProcs(), 0);
+    counts[Pstream::myProcNo()] = n;
+    Pstream::gatherList(counts);
+    Pstream::scatterList(counts);
+    forAll(counts, proci)
+    {
+        props.subDictOrAdd("processor" + Foam::name(proci))
+            .add("particleCount", counts[proci]);
+    }
+    props.add("nProcs", Pstream::nProcs());
     sphIO::writeAtomic(props, IOstream::ASCII, ver, IOstream::UNCOMPRESSED);
-    lastWriteTime_ = time().timeName();
-
-    return true;
 }

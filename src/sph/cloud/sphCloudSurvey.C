@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "sphCloudSurvey.H"
+#include "sphPatchGeometry.H"
 #include "polyMesh.H"
 #include "SubField.H"
 #include <cmath>
@@ -37,13 +38,17 @@ Foam::sphCloudSurvey::domain::domain
     for (const word& name : wallNames)
     {
         const label patchi = patches.findPatchID(name);
-        if (patchi < 0 || patches[patchi].empty()) continue;
+        if (patchi < 0) continue;
+        // Of all processors: a processor may hold none of the faces
         const polyPatch& pp = patches[patchi];
-        const vector area = sum(pp.faceAreas());
+        const vector area = returnReduce(sum(pp.faceAreas()), sumOp<vector>());
         if (mag(area) < VSMALL) continue;
-        boundBox bb(pp.localPoints(), false);
+        boundBox bb(pp.localPoints(), true);
         bb.inflate(1e-9);
-        walls.append(wallPlane{pp.faceCentres()[0], area/mag(area), bb});
+        walls.append
+        (
+            wallPlane{sphPatchGeometry::firstFaceCentre(pp), area/mag(area), bb}
+        );
     }
 }
 
@@ -97,7 +102,7 @@ Foam::sphCloudSurvey::sphCloudSurvey
     const vector& g
 )
 {
-    const label n = P.size();
+    const label n = P.nOwned();
     #ifdef _OPENMP
     const label nBlocks = omp_get_max_threads();
     #else
@@ -172,4 +177,17 @@ Foam::sphCloudSurvey::sphCloudSurvey
         potentialEnergy += s.potentialEnergy;
     }
     maxSpeed = Foam::sqrt(maxSpeed);
+}
+
+
+void Foam::sphCloudSurvey::reduceAll()
+{
+    reduce(fluidMass, sumOp<scalar>());
+    reduce(kineticEnergy, sumOp<scalar>());
+    reduce(potentialEnergy, sumOp<scalar>());
+    reduce(nOverLimit, sumOp<label>());
+    reduce(nNonFinite, sumOp<label>());
+    reduce(nOutside, sumOp<label>());
+    reduce(maxDensityDeviation, maxOp<scalar>());
+    reduce(maxSpeed, maxOp<scalar>());
 }

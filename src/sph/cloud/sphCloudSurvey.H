@@ -108,6 +108,10 @@ struct sphCloudSurvey
 
     //- Whether particle i's position, velocity and density are finite
     static bool finite(const sphParticles& P, const label i);
+
+    //- Sums and maxima of all processors (the particle indices stay
+    //  local); collective
+    void reduceAll();
 };
 
 } // End namespace Foam

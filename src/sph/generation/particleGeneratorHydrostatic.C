@@ -12,6 +12,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "particleGenerator.H"
+#include "PstreamReduceOps.H"
 #include "sphGenerationTools.H"
 #include "equationOfState.H"
 #include <map>
@@ -36,6 +37,9 @@ Foam::scalar Foam::particleGenerator::fluidHeight
         lo = min(lo, e);
         hi = max(hi, e);
     }
+    // Of the whole cloud in a parallel run
+    reduce(lo, minOp<scalar>());
+    reduce(hi, maxOp<scalar>());
     return hi >= lo ? hi - lo + dx : 0;
 }
 

@@ -20,6 +20,7 @@ License
 #include "OFstream.H"
 #include "IFstream.H"
 #include "OSspecific.H"
+#include "PstreamReduceOps.H"
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -112,9 +113,53 @@ void Foam::vtpSeriesWriter::writeSeries() const
 }
 
 
+void Foam::vtpSeriesWriter::writePieces
+(
+    const fileName& path,
+    const word& stem,
+    const label nPieces
+) const
+{
+    const fileName tmp(sphIO::temporaryName(path));
+    {
+        OFstream os(tmp);
+        os  << "<?xml version=\"1.0\"?>" << nl
+            << "<VTKFile type=\"PPolyData\" version=\"0.1\""
+            << " byte_order=\"LittleEndian\">" << nl
+            << "  <PPolyData GhostLevel=\"0\">" << nl
+            << "    <PPoints>" << nl
+            << "      <PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>"
+            << nl << "    </PPoints>" << nl
+            << "    <PPointData>" << nl
+            << "      <PDataArray type=\"Float64\" Name=\"U\""
+            << " NumberOfComponents=\"3\"/>" << nl;
+        for (const char* f : {"rho", "p"})
+        {
+            os  << "      <PDataArray type=\"Float64\" Name=\"" << f << "\"/>"
+                << nl;
+        }
+        for (const char* f : {"kind", "patch", "origId"})
+        {
+            os  << "      <PDataArray type=\"Int32\" Name=\"" << f << "\"/>"
+                << nl;
+        }
+        os  << "    </PPointData>" << nl;
+        for (label proci = 0; proci < nPieces; ++proci)
+        {
+            os  << "    <Piece Source=\"" << stem.c_str() << '_' << proci
+                << ".vtp\"/>" << nl;
+        }
+        os  << "  </PPolyData>" << nl << "</VTKFile>" << nl;
+    }
+    sphIO::commit(tmp, path);
+}
+
+
 void Foam::vtpSeriesWriter::write(const sphParticles& P) const
 {
-    const label n = P.size();
+    // The owned particles: in parallel each processor writes its piece
+    // and the master the .pvtp that joins them
+    const label n = P.nOwned();
 
     auto points = vtkSmartPointer<vtkPoints>::New();
     points->SetDataTypeToDouble();
@@ -136,18 +181,26 @@ void Foam::vtpSeriesWriter::write(const sphParticles& P) const
     poly->SetPoints(points);
     poly->SetVerts(verts);
     vtkPointData* pd = poly->GetPointData();
-    pd->AddArray(makeArray<vtkDoubleArray>("U", P.U, 3));
-    pd->AddArray(makeArray<vtkDoubleArray>("rho", P.rho, 1));
-    pd->AddArray(makeArray<vtkDoubleArray>("p", P.p, 1));
-    pd->AddArray(makeArray<vtkIntArray>("kind", P.kind, 1));
-    pd->AddArray(makeArray<vtkIntArray>("patch", P.patch, 1));
-    pd->AddArray(makeArray<vtkIntArray>("origId", P.origId, 1));
+    pd->AddArray(makeArray<vtkDoubleArray>("U", SubList<vector>(P.U, n), 3));
+    pd->AddArray(makeArray<vtkDoubleArray>("rho", SubList<scalar>(P.rho, n), 1));
+    pd->AddArray(makeArray<vtkDoubleArray>("p", SubList<scalar>(P.p, n), 1));
+    pd->AddArray(makeArray<vtkIntArray>("kind", SubList<label>(P.kind, n), 1));
+    pd->AddArray(makeArray<vtkIntArray>("patch", SubList<label>(P.patch, n), 1));
+    pd->AddArray(makeArray<vtkIntArray>("origId", SubList<label>(P.origId, n), 1));
 
-    const fileName rel(cloudName_/cloudName_ + "_" + time_.timeName() + ".vtp");
+    const word stem(cloudName_ + "_" + time_.timeName());
+    const bool parallel = Pstream::parRun();
+    const fileName piece
+    (
+        cloudName_/stem
+      + (parallel ? word("_" + Foam::name(Pstream::myProcNo())) : word::null)
+      + ".vtp"
+    );
+    const fileName rel(parallel ? fileName(cloudName_/stem + ".pvtp") : piece);
     mkDir(dir_/cloudName_);
 
     // Written whole under a hidden name, then renamed (atomicWrite.H)
-    const fileName tmp(sphIO::temporaryName(dir_/rel));
+    const fileName tmp(sphIO::temporaryName(dir_/piece));
     auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
     writer->SetFileName(tmp.c_str());
     writer->SetInputData(poly);
@@ -160,7 +213,18 @@ void Foam::vtpSeriesWriter::write(const sphParticles& P) const
         FatalErrorInFunction
             << "Cannot write " << tmp << exit(FatalError);
     }
-    sphIO::commit(tmp, dir_/rel);
+    sphIO::commit(tmp, dir_/piece);
+
+    if (parallel)
+    {
+        // Every piece is complete before the master names them
+        returnReduce(true, andOp<bool>());
+        if (!Pstream::master())
+        {
+            return;
+        }
+        writePieces(dir_/rel, stem, Pstream::nProcs());
+    }
 
     // Replace an entry of the same time, else append
     const scalar t = time_.value();

@@ -16,6 +16,12 @@ Description
         VTK/<cloud>/<cloud>_<time>.vtp
         VTK/<cloud>.pvd
 
+    In a parallel run each processor writes its piece and the master the
+    file that joins them, which the .pvd lists:
+
+        VTK/<cloud>/<cloud>_<time>_<processor>.vtp
+        VTK/<cloud>/<cloud>_<time>.pvtp
+
     On a restart the entries already in the .pvd up to the start time are
     kept.
 
@@ -46,6 +52,14 @@ class vtpSeriesWriter
     void readSeries();
     void writeSeries() const;
 
+    //- The .pvtp joining the processors' pieces <stem>_<proc>.vtp
+    void writePieces
+    (
+        const fileName& path,
+        const word& stem,
+        const label nPieces
+    ) const;
+
 public:
 
     //- Bytes per particle that a write holds on top of the particles:
@@ -59,7 +73,8 @@ public:
 
     vtpSeriesWriter(const Time& time, const word& cloudName);
 
-    //- Write the particles at the current time and update the .pvd
+    //- Write the (owned) particles at the current time and update the
+    //  .pvd; in parallel, a piece per processor and a .pvtp
     void write(const sphParticles& particles) const;
 
     //- Path of the .pvd

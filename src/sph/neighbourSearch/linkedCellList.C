@@ -43,6 +43,28 @@ void Foam::linkedCellList::build(const UList<point>& x)
 }
 
 
+void Foam::linkedCellList::buildSorted(const UList<point>& x, const labelUList& key)
+{
+    build(x, [](const label) { return true; }, key);
+}
+
+
+Foam::point Foam::linkedCellList::cellCentre(const label c) const
+{
+    const label ix = c % n_.x();
+    const label iy = (c/n_.x()) % n_.y();
+    const label iz = c/(n_.x()*n_.y());
+    const label idx[3] = {ix, iy, iz};
+    point p(origin_);
+    for (direction d = 0; d < 3; ++d)
+    {
+        // A direction of one cell and no extent (2D) keeps the origin
+        p[d] += invCell_[d] > 0 ? (idx[d] + 0.5)/invCell_[d] : 0;
+    }
+    return p;
+}
+
+
 namespace
 {
     // The lowest 21 bits of v spread to every third bit

@@ -103,10 +103,28 @@ public:
     //- Sort particles into cells
     void build(const UList<point>& x);
 
+    //- Sort particles into cells, each cell's in ascending key (origId):
+    //  the sweeps then visit neighbours in an order that depends neither
+    //  on the particles' order in memory nor on the processor they are
+    //  on, so that serial and parallel runs sum in the same order
+    void buildSorted(const UList<point>& x, const labelUList& key);
+
     //- Build from the particles for which include(i) is true only; the
-    //  others are in no cell (cellOrder() then lists the included ones)
+    //  others are in no cell (cellOrder() then lists the included ones).
+    //  With a key, each cell's entries are in ascending key.
     template<class Include>
-    void build(const UList<point>& x, Include&& include);
+    void build
+    (
+        const UList<point>& x,
+        Include&& include,
+        const labelUList& key = labelUList::null()
+    );
+
+    //- Grid cell of point p (cellLabel(cellIndex(p)))
+    label cellOf(const point& p) const { return cellLabel(cellIndex(p)); }
+
+    //- Centre of grid cell c
+    point cellCentre(const label c) const;
 
     //- Particle indices in cell order (a permutation)
     const labelList& cellOrder() const { return order_; }
@@ -144,7 +162,12 @@ public:
 
 
 template<class Include>
-void Foam::linkedCellList::build(const UList<point>& x, Include&& include)
+void Foam::linkedCellList::build
+(
+    const UList<point>& x,
+    Include&& include,
+    const labelUList& key
+)
 {
     const label nP = x.size();
     const label nC = size();
@@ -178,6 +201,25 @@ void Foam::linkedCellList::build(const UList<point>& x, Include&& include)
         if (cellOf_[i] >= 0)
         {
             order_[next[cellOf_[i]]++] = i;
+        }
+    }
+
+    if (key.size() == nP && nP > 0)
+    {
+        // Insertion sort of each cell's few entries
+        #pragma omp parallel for schedule(static)
+        for (label c = 0; c < nC; ++c)
+        {
+            for (label k = cellStart_[c] + 1; k < cellStart_[c + 1]; ++k)
+            {
+                const label i = order_[k];
+                label j = k;
+                for (; j > cellStart_[c] && key[order_[j - 1]] > key[i]; --j)
+                {
+                    order_[j] = order_[j - 1];
+                }
+                order_[j] = i;
+            }
         }
     }
 }

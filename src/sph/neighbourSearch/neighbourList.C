@@ -7,6 +7,7 @@ License
 
 #include "neighbourList.H"
 #include "labelPair.H"
+#include "PstreamReduceOps.H"
 
 
 
@@ -45,6 +46,30 @@ bool Foam::neighbourList::valid(const UList<point>& x) const
 }
 
 
+bool Foam::neighbourList::valid(const sphParticles& P, const scalar ahead) const
+{
+    const UList<point>& x = P.x;
+    bool sized = x0_.size() == x.size();
+    scalar dMax = 0;
+    if (sized)
+    {
+        const label n = P.nOwned();
+        scalar d2Max = 0;
+        #pragma omp parallel for schedule(static) reduction(max:d2Max)
+        for (label i = 0; i < n; ++i)
+        {
+            const scalar d2 = magSqr(x[i] - x0_[i]);
+            if (d2 > d2Max) d2Max = d2;
+        }
+        dMax = Foam::sqrt(d2Max) + ahead;
+    }
+    // Outside the OpenMP region: MPI runs single-threaded
+    reduce(sized, andOp<bool>());
+    reduce(dMax, maxOp<scalar>());
+    return sized && 2*dMax < skin_;
+}
+
+
 void Foam::neighbourList::build(const sphParticles& P)
 {
     const label n = P.size();
@@ -57,12 +82,14 @@ void Foam::neighbourList::build(const sphParticles& P)
         #pragma omp section
         fluidCells_.build
         (
-            x, [&kind](const label i) { return kind[i] == sphParticles::FLUID; }
+            x, [&kind](const label i) { return kind[i] == sphParticles::FLUID; },
+            P.origId
         );
         #pragma omp section
         wallCells_.build
         (
-            x, [&kind](const label i) { return kind[i] != sphParticles::FLUID; }
+            x, [&kind](const label i) { return kind[i] != sphParticles::FLUID; },
+            P.origId
         );
     }
 

@@ -27,7 +27,9 @@ Description
 
     forEachFluidNeighbour(a, x, f) and forEachWallNeighbour(a, x, f) call
     f(b, rab, r2) with rab = x[a] - x[b] for every listed b with r2 < R^2,
-    in the order of the cell sweep.
+    in the order of the cell sweep: cell by cell, each cell's particles
+    in ascending origId, so that the sums do not depend on where the
+    particles are in memory or on which processor.
 
 SourceFiles
     neighbourList.C
@@ -90,6 +92,12 @@ public:
     //- True when the lists still hold every pair within the radius at
     //  positions x: built for as many particles, none moved half the skin
     bool valid(const UList<point>& x) const;
+
+    //- True when the lists will still be valid after every particle has
+    //  moved a further distance ahead: over the owned particles of all
+    //  processors (a collective call), so that every processor and a
+    //  serial run rebuild at the same steps
+    bool valid(const sphParticles& P, const scalar ahead) const;
 
     //- Forget the lists (after the particles are permuted)
     void invalidate() { x0_.clear(); }

@@ -24,6 +24,7 @@ void Foam::sphParticles::clear()
 
 void Foam::sphParticles::setSize(const label n)
 {
+    nGhosts = max(label(0), min(nGhosts, n - nOwned()));
     x.setSize(n);
     U.setSize(n);
     rho.setSize(n);
@@ -74,9 +75,9 @@ void Foam::sphParticles::reorder(const labelUList& order)
 Foam::label Foam::sphParticles::count(const kindType k) const
 {
     label n = 0;
-    for (const label ki : kind)
+    for (label i = 0; i < nOwned(); ++i)
     {
-        if (ki == k) ++n;
+        if (kind[i] == k) ++n;
     }
     return n;
 }

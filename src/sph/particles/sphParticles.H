@@ -15,6 +15,11 @@ Description
     Particle kinds: fluid, fixed wall, moving wall. Wall particles remember
     the mesh patch they were generated from (patch = -1 for fluid).
 
+    In a parallel run the particles this processor owns come first,
+    [0, nOwned()), and the ghosts (copies of other processors' particles
+    within reach, sphDecomposition) last: integrators and the pair loops
+    run over all, reductions and writes over the owned ones only.
+
 SourceFiles
     sphParticles.C
 
@@ -53,7 +58,13 @@ public:
     DynamicList<label> origId;
     DynamicList<label> patch;
 
+    //- Ghosts at the end of the arrays (0 in a serial run)
+    label nGhosts = 0;
+
     label size() const { return x.size(); }
+
+    //- Particles owned here: [0, nOwned())
+    label nOwned() const { return x.size() - nGhosts; }
 
     void clear();
 
@@ -86,6 +97,7 @@ public:
         }
     }
 
+    //- Owned particles of kind k
     label count(const kindType k) const;
 
     bool isFluid(const label i) const { return kind[i] == FLUID; }

@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "AdamiWallBoundary.H"
+#include "sphPatchGeometry.H"
 #include "sphCheck.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -38,12 +39,15 @@ Foam::sphWallBoundaries::Adami::Adami
         sphCheck::oneOf(c, "slip", {"noSlip", "freeSlip"}, "noSlip") == "noSlip";
     clip_ = c.getOrDefault<bool>("clipNegativePressure", true);
 
-    forAll(mesh.boundaryMesh(), patchi)
+    // The undecomposed mesh's first face of each patch, also on a
+    // processor that holds none (processor patches come last)
+    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+    for (label patchi = 0; patchi < pbm.nNonProcessor(); ++patchi)
     {
-        const polyPatch& pp = mesh.boundaryMesh()[patchi];
-        if (pp.size())
+        const polyPatch& pp = pbm[patchi];
+        if (returnReduce(pp.size(), sumOp<label>()))
         {
-            normal_[patchi] = normalised(pp.faceAreas()[0]);
+            normal_[patchi] = normalised(sphPatchGeometry::firstFaceArea(pp));
         }
     }
 

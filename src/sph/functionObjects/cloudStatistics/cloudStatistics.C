@@ -61,10 +61,12 @@ Foam::sphCloudSurvey Foam::functionObjects::cloudStatistics::sweep
         domain_.reset(new sphCloudSurvey::domain(cloud.domain()));
         domain_->openTop = openTop_ && mag(par.g) > 0;
     }
-    return sphCloudSurvey
+    sphCloudSurvey s
     (
         cloud.particles(), par.rho0, densityLimit_, *domain_, par.g
     );
+    s.reduceAll();
+    return s;
 }
 
 
@@ -75,7 +77,7 @@ Foam::scalar Foam::functionObjects::cloudStatistics::elasticEnergy
 {
     const sphParticles& P = cloud.particles();
     const equationOfState& eos = cloud.eos();
-    const label n = P.size();
+    const label n = P.nOwned();
     scalar e = 0;
     #pragma omp parallel for schedule(static) reduction(+: e)
     for (label i = 0; i < n; ++i)
@@ -85,7 +87,7 @@ Foam::scalar Foam::functionObjects::cloudStatistics::elasticEnergy
             e += P.m[i]*eos.elasticEnergy(P.rho[i]);
         }
     }
-    return e;
+    return returnReduce(e, sumOp<scalar>());
 }
 
 
@@ -96,11 +98,31 @@ Foam::label Foam::functionObjects::cloudStatistics::countOutsideCells
 {
     const sphParticles& P = cloud.particles();
     const boundBox& bb = mesh_.bounds();
-    label n = 0;
-    forAll(P.x, i)
+    // Inside the box but in no cell: in parallel, in no processor's cell
+    DynamicList<point> candidates;
+    for (label i = 0; i < P.nOwned(); ++i)
     {
         if (P.kind[i] != sphParticles::FLUID) continue;
-        if (bb.contains(P.x[i]) && mesh_.findCell(P.x[i]) < 0) ++n;
+        if (bb.contains(P.x[i]) && mesh_.findCell(P.x[i]) < 0)
+        {
+            candidates.append(P.x[i]);
+        }
+    }
+    if (!Pstream::parRun())
+    {
+        return candidates.size();
+    }
+    List<pointField> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = candidates;
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    label n = 0;
+    for (const pointField& pts : all)
+    {
+        for (const point& x : pts)
+        {
+            if (!returnReduce(mesh_.findCell(x) >= 0, orOp<bool>())) ++n;
+        }
     }
     return n;
 }
@@ -164,7 +186,8 @@ bool Foam::functionObjects::cloudStatistics::write()
     }
     const scalar elastic = elasticEnergy(cloud);
     file_() << time_.value() << ','
-        << cloud.particles().count(sphParticles::FLUID) << ','
+        << returnReduce(cloud.particles().count(sphParticles::FLUID), sumOp<label>())
+        << ','
         << mass_/mass0_ - 1 << ',' << maxDensityWrite_ << ','
         << nOverLimitWrite_ << ',' << maxSpeedWrite_ << ','
         << nNonFiniteWrite_ << ',' << nOutside << ','

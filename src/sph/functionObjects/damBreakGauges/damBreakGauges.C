@@ -66,13 +66,15 @@ bool Foam::functionObjects::damBreakGauges::fromCloud
 
     frontHighest = wall_;
     topHighest = floor_;
-    forAll(P.x, i)
+    for (label i = 0; i < P.nOwned(); ++i)
     {
         if (P.kind[i] != sphParticles::FLUID) continue;
         const point& x = P.x[i];
         if (x.y() - floor_ < band) frontHighest = max(frontHighest, x.x() + 0.5*dx);
         if (x.x() - wall_ < band) topHighest = max(topHighest, x.y() + 0.5*dx);
     }
+    reduce(frontHighest, maxOp<scalar>());
+    reduce(topHighest, maxOp<scalar>());
 
     // Along the floor and up the wall, to the far side of the mesh
     const boundBox bb(mesh_.bounds());

@@ -43,8 +43,16 @@ bool Foam::functionObjects::sphCloudFunctionObject::openCsv(const word& file)
         time_.globalPath()/"postProcessing"/name()
        /time_.timeName(time_.startTime().value())
     );
-    mkDir(dir);
-    file_.reset(new OFstream(dir/file));
+    // The master writes; the others' rows, the same figures, go nowhere
+    if (Pstream::master())
+    {
+        mkDir(dir);
+        file_.reset(new OFstream(dir/file));
+    }
+    else
+    {
+        file_.reset(new OFstream("/dev/null"));
+    }
     file_().precision(8);
     return true;
 }

@@ -148,6 +148,10 @@ bool Foam::functionObjects::sphToMesh::write()
 {
     const sphCloud* cloudPtr = findCloud();
     if (!cloudPtr) return false;
+    // In parallel the processor needs the particles about its cells, not
+    // only about its own particles: once, at a write (the neighbour lists
+    // are rebuilt after it anyway, so the run sums as before)
+    const_cast<sphCloud&>(*cloudPtr).requireMeshHalo();
     const sphParticles& P = cloudPtr->particles();
 
     interp_->update(mesh_.C(), P, cloudPtr->kernel(), mesh_.solutionD());

@@ -25,8 +25,9 @@ namespace
     {
         using namespace Foam;
         const fvMesh& mesh = refCast<const fvMesh>(c.db());
-        boundBox bb(mesh.points(), false);
-        bb.add(boundBox(c.particles().x, false));
+        // Of all processors: the serial run's lattice, the same sums
+        boundBox bb(mesh.points(), true);
+        bb.add(boundBox(c.particles().x, true));
         bb.inflate(1e-6);
         return bb;
     }
@@ -49,7 +50,7 @@ Foam::sphSampling::sphSampling(const sphCloud& cloud)
     ),
     solutionD_(refCast<const fvMesh>(cloud.db()).solutionD())
 {
-    search_.build(cloud.particles().x);
+    search_.buildSorted(cloud.particles().x, cloud.particles().origId);
 }
 
 
@@ -90,9 +91,19 @@ void Foam::sphSampling::patchMotion
 }
 
 
+Foam::scalar Foam::sphSampling::fromOwner(const scalar v) const
+{
+    // The owner of the point's bin evaluates it (its ghosts hold every
+    // particle within reach), the others add 0: exact, and every
+    // processor gets the serial value. Collective.
+    return Pstream::parRun() ? returnReduce(v, sumOp<scalar>()) : v;
+}
+
+
 Foam::scalar Foam::sphSampling::fluidFraction(const point& x0) const
 {
     const point x(onPlane(x0));
+    if (!cloud_.samplesAt(x)) return fromOwner(0);
     const sphParticles& P = cloud_.particles();
     const sphKernel& W = cloud_.kernel();
     scalar phi = 0;
@@ -107,13 +118,14 @@ Foam::scalar Foam::sphSampling::fluidFraction(const point& x0) const
             }
         }
     );
-    return phi;
+    return fromOwner(phi);
 }
 
 
 Foam::scalar Foam::sphSampling::wetFraction(const point& x0) const
 {
     const point x(onPlane(x0));
+    if (!cloud_.samplesAt(x)) return fromOwner(0);
     const sphParticles& P = cloud_.particles();
     const sphKernel& W = cloud_.kernel();
     scalar Sf = 0, Sw = 0;
@@ -126,7 +138,7 @@ Foam::scalar Foam::sphSampling::wetFraction(const point& x0) const
             (P.kind[b] == sphParticles::FLUID ? Sf : Sw) += VW;
         }
     );
-    return wallCorrected(Sf, Sw);
+    return fromOwner(wallCorrected(Sf, Sw));
 }
 
 
@@ -203,6 +215,7 @@ Foam::scalar Foam::sphSampling::pressure
 ) const
 {
     const point at(onPlane(at0)), x(onPlane(x0));
+    if (!cloud_.samplesAt(x)) return fromOwner(0);
     const sphParticles& P = cloud_.particles();
     const sphKernel& W = cloud_.kernel();
     const equationOfState& eos = cloud_.eos();
@@ -242,7 +255,7 @@ Foam::scalar Foam::sphSampling::pressure
             S, m, Q, (at - x)/h, solutionD_, 1e-3, c0, c
         );
     }
-    return c0*swp + (c & swrp);
+    return fromOwner(c0*swp + (c & swrp));
 }
 
 
@@ -264,6 +277,7 @@ Foam::scalar Foam::sphSampling::wallPressure
     {
         return pressure(xw, xs, type);
     }
+    if (!cloud_.samplesAt(xs)) return fromOwner(0);
 
     // Each particle's pressure carried to the wall point by the momentum
     // balance normal to the wall, dp = rho (g - a_w).(x_w - x_b)
@@ -283,7 +297,7 @@ Foam::scalar Foam::sphSampling::wallPressure
             swp += w*(eos.p(P.rho[b]) + P.rho[b]*(ga & (onPlane(xw) - P.x[b])));
         }
     );
-    return sw > 0 ? swp/sw : 0;
+    return fromOwner(sw > 0 ? swp/sw : 0);
 }
 
 
@@ -297,6 +311,7 @@ Foam::scalar Foam::sphSampling::wallParticlePressure
     // fluid), each carried to the wall point through the wall model's
     // hydrostatic balance, Shepard-averaged over a support centred on it
     const point xw(onPlane(xw0));
+    if (!cloud_.samplesAt(xw)) return fromOwner(0);
     const sphParticles& P = cloud_.particles();
     const sphKernel& W = cloud_.kernel();
     const vector ga = cloud_.gravity() - aw;
@@ -317,5 +332,5 @@ Foam::scalar Foam::sphSampling::wallParticlePressure
             swp += w*(P.p[b] + P.rho[b]*(ga & (xw - P.x[b])));
         }
     );
-    return wet && sw > 0 ? swp/sw : 0;
+    return fromOwner(wet && sw > 0 ? swp/sw : 0);
 }

@@ -78,6 +78,9 @@ class sphSampling
 
     point onPlane(const point& x) const { return empty_.onPlane(x); }
 
+    //- A sample's value on every processor: the owner's (collective)
+    scalar fromOwner(const scalar v) const;
+
 public:
 
     enum interpolationType { MOMENTUM, SHEPARD, LINEAR, WALL };

@@ -104,7 +104,7 @@ void Foam::sphMeshInterpolation::update
 
     // Separations in the solved directions only: in 2D the particles and
     // the cell centres need not share the empty-direction coordinate
-    const emptyDirection e(solutionD, boundBox(targets, false));
+    const emptyDirection e(solutionD, boundBox(targets, true));
     auto project = [&e](const point& p) { return e.project(p); };
 
     targets_.setSize(targets.size());
@@ -124,11 +124,12 @@ void Foam::sphMeshInterpolation::update
         wallVol[b] = P.isFluid(b) ? 0 : V;
     }
 
-    boundBox bb(x_, false);
-    bb.add(boundBox(targets_, false));
+    // Of all processors: the serial run's lattice, the same sums
+    boundBox bb(x_, true);
+    bb.add(boundBox(targets_, true));
     bb.inflate(1e-6);
     search_.reset(new linkedCellList(bb, kernel.radius(), solutionD));
-    search_->build(x_);
+    search_->buildSorted(x_, P.origId);
 
     const label n = targets_.size();
     alpha_.setSize(n);

@@ -1,0 +1,387 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Description
+    Migration, ghosts and their refresh of sphDecomposition, through
+    PstreamBuffers (one all-to-all of the sizes, then point-to-point).
+    Every call here is collective; none is inside an OpenMP region (MPI
+    runs single-threaded, MPI_THREAD_SINGLE).
+
+\*---------------------------------------------------------------------------*/
+
+#include "sphDecomposition.H"
+#include "PstreamBuffers.H"
+#include "UIPstream.H"
+#include "UOPstream.H"
+#include "IndirectList.H"
+
+namespace
+{
+    using namespace Foam;
+
+    //- Particles in transit: every field, and the rates when they travel
+    struct particlePack
+    {
+        List<point> x;
+        List<vector> U;
+        List<scalar> rho, p, m;
+        labelList kind, origId, patch;
+        List<vector> dUdt, xsph;
+        List<scalar> drhodt;
+
+        particlePack
+        (
+            const sphParticles& P,
+            const sphRates& R,
+            const labelUList& idx,
+            const bool withRates
+        )
+        :
+            x(UIndirectList<point>(P.x, idx)),
+            U(UIndirectList<vector>(P.U, idx)),
+            rho(UIndirectList<scalar>(P.rho, idx)),
+            p(UIndirectList<scalar>(P.p, idx)),
+            m(UIndirectList<scalar>(P.m, idx)),
+            kind(UIndirectList<label>(P.kind, idx)),
+            origId(UIndirectList<label>(P.origId, idx)),
+            patch(UIndirectList<label>(P.patch, idx))
+        {
+            if (withRates)
+            {
+                dUdt = UIndirectList<vector>(R.dUdt, idx);
+                drhodt = UIndirectList<scalar>(R.drhodt, idx);
+                xsph = UIndirectList<vector>(R.xsph, idx);
+            }
+        }
+
+        explicit particlePack(Istream& is)
+        {
+            is >> x >> U >> rho >> p >> m >> kind >> origId >> patch
+               >> dUdt >> drhodt >> xsph;
+        }
+
+        void write(Ostream& os) const
+        {
+            os << x << U << rho << p << m << kind << origId << patch
+               << dUdt << drhodt << xsph;
+        }
+
+        //- Append to P (and to R, with the rates carried or zero)
+        void appendTo(sphParticles& P, sphRates& R) const
+        {
+            const label n0 = P.size();
+            const label n = x.size();
+            const label ghosts = P.nGhosts;
+            P.setSize(n0 + n);
+            P.nGhosts = ghosts;
+            R.setSize(n0 + n);
+            for (label k = 0; k < n; ++k)
+            {
+                const label i = n0 + k;
+                P.x[i] = x[k];
+                P.U[i] = U[k];
+                P.rho[i] = rho[k];
+                P.p[i] = p[k];
+                P.m[i] = m[k];
+                P.kind[i] = kind[k];
+                P.origId[i] = origId[k];
+                P.patch[i] = patch[k];
+                if (dUdt.size() == n)
+                {
+                    R.dUdt[i] = dUdt[k];
+                    R.drhodt[i] = drhodt[k];
+                    R.xsph[i] = xsph[k];
+                }
+                else
+                {
+                    R.dUdt[i] = Zero;
+                    R.drhodt[i] = 0;
+                    R.xsph[i] = Zero;
+                }
+            }
+        }
+    };
+
+    //- The 5^d block of bins about bin b (two bins each way, clamped)
+    template<class Func>
+    void forEachBinNear
+    (
+        const linkedCellList& bins,
+        const label b,
+        const label reach,
+        Func&& f
+    )
+    {
+        const Vector<label>& n = bins.nCells();
+        const label c[3] = {b % n.x(), (b/n.x()) % n.y(), b/(n.x()*n.y())};
+        label lo[3], hi[3];
+        for (direction d = 0; d < 3; ++d)
+        {
+            lo[d] = max(c[d] - reach, label(0));
+            hi[d] = min(c[d] + reach, n[d] - 1);
+        }
+        for (label k = lo[2]; k <= hi[2]; ++k)
+        for (label j = lo[1]; j <= hi[1]; ++j)
+        for (label i = lo[0]; i <= hi[0]; ++i)
+        {
+            f(i + n.x()*(j + n.y()*k));
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::sphDecomposition::findNeeds()
+{
+    const label me = Pstream::myProcNo();
+    forAll(neededBy_, b)
+    {
+        neededBy_[b].clear();
+    }
+    auto add = [](labelList& l, const label proci)
+    {
+        if (!l.found(proci)) l.append(proci);
+    };
+
+    // Bins within two of another processor's bins
+    forAll(binOwner_, b)
+    {
+        if (binOwner_[b] != me) continue;
+        forEachBinNear
+        (
+            bins_, b, 2,
+            [&](const label c)
+            {
+                if (binOwner_[c] != me) add(neededBy_[b], binOwner_[c]);
+            }
+        );
+    }
+
+    // Bins about other processors' mesh cells: each tells the owners
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    List<DynamicList<label>> toOwner(Pstream::nProcs());
+    for (const label b : meshBins_)
+    {
+        if (binOwner_[b] != me) toOwner[binOwner_[b]].append(b);
+    }
+    for (label proci = 0; proci < Pstream::nProcs(); ++proci)
+    {
+        if (proci != me && toOwner[proci].size())
+        {
+            UOPstream os(proci, pBufs);
+            os << labelList(toOwner[proci]);
+        }
+    }
+    labelList recvSizes;
+    pBufs.finishedSends(recvSizes);
+    for (label proci = 0; proci < Pstream::nProcs(); ++proci)
+    {
+        if (proci != me && recvSizes[proci] > 0)
+        {
+            UIPstream is(proci, pBufs);
+            const labelList wanted(is);
+            for (const label b : wanted)
+            {
+                add(neededBy_[b], proci);
+            }
+        }
+    }
+    for (labelList& l : neededBy_)
+    {
+        Foam::sort(l);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::sphDecomposition::removeGhosts(sphParticles& P, sphRates& R)
+{
+    const label n = P.nOwned();
+    P.setSize(n);
+    P.nGhosts = 0;
+    R.setSize(n);
+}
+
+
+void Foam::sphDecomposition::migrate
+(
+    sphParticles& P,
+    sphRates& R,
+    const bool withRates
+)
+{
+    if (pendingOwner_.size())
+    {
+        binOwner_.transfer(pendingOwner_);
+        findNeeds();
+    }
+    const label me = Pstream::myProcNo();
+    const label n = P.size();
+    List<DynamicList<label>> leaving(Pstream::nProcs());
+    labelList keep(n);
+    label nKeep = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        const label o = owner(P.x[i]);
+        if (o == me)
+        {
+            keep[nKeep++] = i;
+        }
+        else
+        {
+            leaving[o].append(i);
+        }
+    }
+
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    for (label proci = 0; proci < Pstream::nProcs(); ++proci)
+    {
+        if (leaving[proci].size())
+        {
+            UOPstream os(proci, pBufs);
+            particlePack(P, R, leaving[proci], withRates).write(os);
+        }
+    }
+    labelList recvSizes;
+    pBufs.finishedSends(recvSizes);
+
+    // Keep the staying ones in their order, then append the arrivals in
+    // processor order
+    keep.setSize(nKeep);
+    P.reorder(keep);
+    P.setSize(nKeep);
+    if (withRates)
+    {
+        sphParticles::permute(R.dUdt, keep);
+        sphParticles::permute(R.drhodt, keep);
+        sphParticles::permute(R.xsph, keep);
+    }
+    R.setSize(nKeep);
+    label arrived = 0;
+    for (label proci = 0; proci < Pstream::nProcs(); ++proci)
+    {
+        if (proci != me && recvSizes[proci] > 0)
+        {
+            UIPstream is(proci, pBufs);
+            const particlePack pack(is);
+            pack.appendTo(P, R);
+            arrived += pack.x.size();
+        }
+    }
+    P.nGhosts = 0;
+    nMigrated_ += returnReduce(arrived, sumOp<label>());
+}
+
+
+void Foam::sphDecomposition::buildHalo(sphParticles& P, sphRates& R)
+{
+    const label me = Pstream::myProcNo();
+    const label n = P.size();
+    List<DynamicList<label>> send(Pstream::nProcs());
+    for (label i = 0; i < n; ++i)
+    {
+        for (const label proci : neededBy_[bins_.cellOf(P.x[i])])
+        {
+            send[proci].append(i);
+        }
+    }
+
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    forAll(send, proci)
+    {
+        sendIndex_[proci].transfer(send[proci]);
+        if (sendIndex_[proci].size())
+        {
+            UOPstream os(proci, pBufs);
+            particlePack(P, R, sendIndex_[proci], false).write(os);
+        }
+    }
+    labelList recvSizes;
+    pBufs.finishedSends(recvSizes);
+
+    nRecv_ = 0;
+    label nGhosts = 0;
+    for (label proci = 0; proci < Pstream::nProcs(); ++proci)
+    {
+        if (proci != me && recvSizes[proci] > 0)
+        {
+            UIPstream is(proci, pBufs);
+            const particlePack pack(is);
+            pack.appendTo(P, R);
+            nRecv_[proci] = pack.x.size();
+            nGhosts += nRecv_[proci];
+        }
+    }
+    P.nGhosts = nGhosts;
+}
+
+
+void Foam::sphDecomposition::refresh(sphParticles& P) const
+{
+    const label me = Pstream::myProcNo();
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    forAll(sendIndex_, proci)
+    {
+        const labelList& idx = sendIndex_[proci];
+        if (idx.size())
+        {
+            UOPstream os(proci, pBufs);
+            os  << List<point>(UIndirectList<point>(P.x, idx))
+                << List<vector>(UIndirectList<vector>(P.U, idx))
+                << List<scalar>(UIndirectList<scalar>(P.rho, idx));
+        }
+    }
+    pBufs.finishedSends();
+
+    label start = P.nOwned();
+    for (label proci = 0; proci < Pstream::nProcs(); ++proci)
+    {
+        if (proci != me && nRecv_[proci] > 0)
+        {
+            UIPstream is(proci, pBufs);
+            const List<point> x(is);
+            const List<vector> U(is);
+            const List<scalar> rho(is);
+            forAll(x, k)
+            {
+                P.x[start + k] = x[k];
+                P.U[start + k] = U[k];
+                P.rho[start + k] = rho[k];
+            }
+            start += nRecv_[proci];
+        }
+    }
+}
+
+
+bool Foam::sphDecomposition::requireMeshHalo(const fvMesh& mesh)
+{
+    if (meshBins_.size() || returnReduce(mesh.nCells() == 0, andOp<bool>()))
+    {
+        return false;
+    }
+    boolList need(bins_.size(), false);
+    for (const point& c : mesh.cellCentres())
+    {
+        forEachBinNear
+        (
+            bins_, bins_.cellOf(c), 1, [&need](const label b) { need[b] = true; }
+        );
+    }
+    DynamicList<label> bins;
+    forAll(need, b)
+    {
+        if (need[b]) bins.append(b);
+    }
+    meshBins_.transfer(bins);
+    findNeeds();
+    return true;
+}
+
+
+// ************************************************************************* //
