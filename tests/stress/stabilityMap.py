@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The stability map from the cells tests/stress/run ran.
 
-    stabilityMap.py CELLS OUT [--prefix P] [--expect SET:PARAM:VALUE:stable|fail|REASON ...]
+    stabilityMap.py CELLS OUT [--prefix P] [--expect SET:PARAM:VALUE:stable|fail|unstable|REASON ...]
                     [--maxRise F]
 
 Per cell (a case folder written by runCell): stable (reached its end time
@@ -16,7 +16,8 @@ plus the RMS front and height against Martin & Moyce (T <= 3) where the
 run reached T = 3. Writes OUT/P.csv, OUT/P.png (the map) and
 OUT/P_energy.png (energy over time of each set's base cell); prints the
 table. --expect makes it a test: each named cell must be stable, or be
-stopped by the divergence stop (fail) or for that reason; --maxRise
+stopped by the divergence stop (fail) or for that reason, or either be
+stopped or create more energy than --maxRise (unstable); --maxRise
 bounds every stable cell's energy rise.
 """
 import argparse
@@ -224,12 +225,22 @@ def main():
             ok = False
             continue
         c = match[0]
-        good = (c['stable'] if want == 'stable' else
-                not c['stable'] and c['failure_time'] != '' and want in ('fail', c['failure']))
+        stopped = not c['stable'] and c['failure_time'] != ''
+        if want == 'unstable':
+            # stopped, or run to the end creating energy: an instability
+            # the stop had not caught yet
+            rise = a.maxRise if a.maxRise is not None else 0.01
+            good = stopped or (c['stable'] and c['energy_rise'] > rise)
+        else:
+            good = (c['stable'] if want == 'stable' else
+                    stopped and want in ('fail', c['failure']))
         print('expect %s:%s:%s %s: %s -> %s' % (s, p, v, want, describe(c), 'ok' if good else 'WRONG'))
         ok = ok and good
     if a.maxRise is not None:
+        unstable = {tuple(e.split(':', 3)[:3]) for e in a.expect if e.endswith(':unstable')}
         for c in cells:
+            if (c['set'], c['parameter'], c['value']) in unstable:
+                continue
             if c['stable'] and not c['energy_rise'] <= a.maxRise:
                 print('energy rise %.4f of dPE in %s %s %s above %g' % (
                     c['energy_rise'], c['set'], c['parameter'], c['value'], a.maxRise))

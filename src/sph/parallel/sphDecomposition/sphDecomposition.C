@@ -17,6 +17,12 @@ Description
 #include "Time.H"
 #include "IFstream.H"
 
+namespace Foam
+{
+    defineTypeNameAndDebug(sphDecomposition, 0);
+}
+
+
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
 Foam::dictionary Foam::sphDecomposition::readMethod

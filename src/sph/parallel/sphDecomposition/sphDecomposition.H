@@ -124,7 +124,13 @@ class sphDecomposition
         //  binOwner_ or meshBins_ change)
         void findNeeds();
 
+        //- Debug check after buildHalo: every particle of any processor
+        //  within two bin widths of an owned one is held here, once
+        void checkHalo(const sphParticles& P) const;
+
 public:
+
+    ClassName("sphDecomposition");
 
     //- Bin of a particle: a cell of the neighbour grid over bb
     sphDecomposition

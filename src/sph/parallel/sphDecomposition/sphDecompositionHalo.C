@@ -17,6 +17,8 @@ Description
 #include "UIPstream.H"
 #include "UOPstream.H"
 #include "IndirectList.H"
+#include "HashSet.H"
+#include "SubField.H"
 
 namespace
 {
@@ -318,6 +320,56 @@ void Foam::sphDecomposition::buildHalo(sphParticles& P, sphRates& R)
         }
     }
     P.nGhosts = nGhosts;
+    if (debug)
+    {
+        checkHalo(P);
+    }
+}
+
+
+void Foam::sphDecomposition::checkHalo(const sphParticles& P) const
+{
+    // Every processor's owned positions and ids, gathered
+    List<pointField> xs(Pstream::nProcs());
+    List<labelList> ids(Pstream::nProcs());
+    xs[Pstream::myProcNo()] = SubField<point>(P.x, P.nOwned());
+    ids[Pstream::myProcNo()] = SubList<label>(P.origId, P.nOwned());
+    Pstream::gatherList(xs);
+    Pstream::scatterList(xs);
+    Pstream::gatherList(ids);
+    Pstream::scatterList(ids);
+
+    labelHashSet here;
+    label twice = 0;
+    forAll(P.origId, i)
+    {
+        if (!here.insert(P.origId[i])) ++twice;
+    }
+    const scalar reach2 = sqr(2*bins_.radius());
+    label missing = 0, checked = 0;
+    for (label i = 0; i < P.nOwned(); ++i)
+    {
+        forAll(xs, proci)
+        {
+            forAll(xs[proci], k)
+            {
+                if (magSqr(xs[proci][k] - P.x[i]) < reach2)
+                {
+                    ++checked;
+                    if (!here.found(ids[proci][k])) ++missing;
+                }
+            }
+        }
+    }
+    reduce(missing, sumOp<label>());
+    reduce(twice, sumOp<label>());
+    reduce(checked, sumOp<label>());
+    Info<< "sphDecomposition ghost check: " << checked << " pairs within "
+        << 2*bins_.radius() << " m, "
+        << (missing || twice ? "MISSING " : "all held, ")
+        << missing << " missing, " << twice << " held twice: "
+        << (missing || twice ? "differ from" : "equal") << " a brute-force search"
+        << endl;
 }
 
 
