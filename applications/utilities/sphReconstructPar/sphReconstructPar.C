@@ -93,6 +93,15 @@ int main(int argc, char *argv[])
         {
             wordList missing;
             const sphCloudFiles files(procTimes[proci].path(), cloudName);
+            const fileName dir(files.cloudDir(tn));
+            if (isFile(dir/"coordinates") && !isFile(dir/"positions"))
+            {
+                Info<< "Time = " << tn << ": processor" << proci << "'s"
+                    << " cloud was written by decomposePar, not sphFoam:"
+                    << " skipped" << endl;
+                complete = false;
+                break;
+            }
             const sphCloudFiles::stateType s = files.state(tn, missing);
             if (s == sphCloudFiles::ABSENT)
             {

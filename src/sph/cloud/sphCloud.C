@@ -278,7 +278,7 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
         generate(mesh_);
     }
 
-    if (returnReduce(particles_.count(sphParticles::FLUID), sumOp<label>()) == 0)
+    if (nParticlesGlobal(sphParticles::FLUID) == 0)
     {
         FatalIOErrorInFunction(dict_)
             << "No fluid particles in cloud " << name() << " at time "
@@ -332,8 +332,7 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     eos_->pressure(particles_.rho, particles_.p);
 
     const bool haveWalls =
-        returnReduce(particles_.count(sphParticles::FLUID), sumOp<label>())
-      < nParticlesGlobal();
+        nParticlesGlobal(sphParticles::FLUID) < nParticlesGlobal();
     boundary_ = wallBoundary::New(dict_, mesh_, params_, *kernel_);
     densityReinit_ = densityReinitialisation::New(dict_, *kernel_, params_.rho0);
     interaction_ = sphInteraction::New(dict_, params_, kernel_->type(), haveWalls);
@@ -375,14 +374,10 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
 
     vtp_.reset(new vtpSeriesWriter(mesh.time(), name()));
 
-    auto global = [this](const sphParticles::kindType k)
-    {
-        return returnReduce(particles_.count(k), sumOp<label>());
-    };
     Info<< "sphCloud " << name() << ": " << nParticlesGlobal()
-        << " particles (" << global(sphParticles::FLUID) << " fluid, "
-        << global(sphParticles::WALL) << " wall, "
-        << global(sphParticles::MOVING_WALL) << " moving wall), "
+        << " particles (" << nParticlesGlobal(sphParticles::FLUID)
+        << " fluid, " << nParticlesGlobal(sphParticles::WALL) << " wall, "
+        << nParticlesGlobal(sphParticles::MOVING_WALL) << " moving wall), "
         << params_.nDim << "D, dx " << params_.dx << ", h " << params_.h
         << ", kernel " << kernel_->type() << ", c0 " << params_.c0
         << ", " << bytesPerParticle() << " bytes/particle" << nl << endl;
@@ -596,6 +591,15 @@ void Foam::sphCloud::report(Ostream& os) const
 Foam::label Foam::sphCloud::nParticlesGlobal() const
 {
     return returnReduce(particles_.nOwned(), sumOp<label>());
+}
+
+
+Foam::label Foam::sphCloud::nParticlesGlobal
+(
+    const sphParticles::kindType k
+) const
+{
+    return returnReduce(particles_.count(k), sumOp<label>());
 }
 
 

@@ -343,8 +343,9 @@ public:
         //  within the kernel's reach of p
         bool samplesAt(const point& p) const;
 
-        //- Particles of all processors
+        //- Particles of all processors, of all kinds or of kind k
         label nParticlesGlobal() const;
+        label nParticlesGlobal(const sphParticles::kindType k) const;
 
         //- Give the processors the particles about their mesh cells too
         //  (sphToMesh); collective, outside a step

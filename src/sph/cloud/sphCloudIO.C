@@ -106,7 +106,7 @@ void Foam::sphCloud::readParticles(const cloud& c)
 void Foam::sphCloud::readCloud
 (
     const cloud& c,
-    sphParticles& particles_,
+    sphParticles& P,
     scalar& fluidHeight,
     label& stepIndex
 )
@@ -151,17 +151,17 @@ void Foam::sphCloud::readCloud
             << n << ")" << exit(FatalError);
     }
 
-    particles_.setSize(n);
-    particles_.x = x;
-    particles_.U = U;
-    particles_.rho = rho;
-    particles_.m = m;
-    particles_.kind = kind;
-    particles_.patch = patch;
-    particles_.origId = origId;
+    P.setSize(n);
+    P.x = x;
+    P.U = U;
+    P.rho = rho;
+    P.m = m;
+    P.kind = kind;
+    P.patch = patch;
+    P.origId = origId;
     // The written pressure (the wall model's for walls), which a restart
     // recomputes and sphReconstructPar passes on
-    particles_.p = p;
+    P.p = p;
 
     // The initial fluid height sets c0 and the wall force: keep it, not the
     // height of the fluid now, so that a restart continues the same run
@@ -215,7 +215,10 @@ void Foam::sphCloud::writeCloud
 {
     const Time& runTime = cld.time();
     const label n = P.nOwned();
-    // Cell of each particle; wall layers lie outside the mesh
+    // Cell of each particle; wall layers lie outside the mesh. The
+    // search's tet base points are made on first use by a collective
+    // call: make them on every processor, one with no particle too
+    (void)mesh.tetBasePtIs();
     labelList cells(n);
     const indexedOctree<treeDataCell>& tree = mesh.cellTree();
     const scalar span2 = magSqr(mesh.bounds().span());

@@ -15,7 +15,9 @@ Description
     v1912's decomposePar and reconstructPar move each particle onto the
     mesh (the wall layers outside it collapse onto the wall faces), so
     sphFoam splits and joins its clouds itself: a processor cloud with
-    `coordinates` but no `positions` is refused.
+    `coordinates` but no `positions` (decomposePar's) is never read; the
+    undecomposed cloud of that time is distributed instead, and without
+    one the run stops.
 
 \*---------------------------------------------------------------------------*/
 
@@ -28,23 +30,38 @@ bool Foam::sphCloud::readOrGenerateParallel()
 {
     const word t(time().timeName());
     const sphCloudFiles files(time().path(), name());
+    const sphCloudFiles serialFiles(time().globalPath(), name());
+
+    // decomposePar's cloud (coordinates, no positions: the particles
+    // moved onto the mesh) is not read: the undecomposed cloud it came
+    // from is distributed instead, the usual decomposePar -latestTime flow
     const fileName dir(files.cloudDir(t));
-    if (isFile(dir/"coordinates") && !isFile(dir/"positions"))
+    const bool byDecomposePar = returnReduce
+    (
+        isFile(dir/"coordinates") && !isFile(dir/"positions"), orOp<bool>()
+    );
+    wordList missing;
+    if
+    (
+        byDecomposePar
+     && serialFiles.state(t, missing) != sphCloudFiles::COMPLETE
+    )
     {
         FatalErrorInFunction
-            << "The cloud " << name() << " of " << dir << " has coordinates"
-            << " but no positions: it was written by decomposePar, which"
-            << " moves every particle onto the mesh (the wall layers"
-            << " collapse onto the wall faces)." << nl
-            << "    Remove processor*/" << t << "/lagrangian and"
-            << " processor*/" << t << "/uniform/lagrangian: sphFoam"
-            << " -parallel distributes the undecomposed cloud itself"
+            << "The processor clouds " << name() << " of time " << t
+            << " have coordinates but no positions: written by decomposePar,"
+            << " which moves every particle onto the mesh (the wall layers"
+            << " collapse onto the wall faces), and the undecomposed case"
+            << " holds no complete cloud of time " << t << " to distribute"
+            << " instead." << nl
+            << "    Restore " << serialFiles.cloudDir(t) << ", or remove"
+            << " processor*/" << t << "/lagrangian to generate the particles"
             << exit(FatalError);
     }
 
     // Fatal where this processor's cloud is incomplete; true where the
     // processor has never written one
-    const bool none = files.checkStart(t);
+    const bool none = byDecomposePar || files.checkStart(t);
     const label nWith = returnReduce(label(!none), sumOp<label>());
     if (nWith == Pstream::nProcs())
     {
@@ -58,10 +75,15 @@ bool Foam::sphCloud::readOrGenerateParallel()
             << nWith << " of " << Pstream::nProcs() << " processors: the"
             << " others have none (a decomposition of another run, or"
             << " removed in part)." << nl
-            << "    Remove processor*/" << t << "/lagrangian and"
-            << " processor*/" << t << "/uniform/lagrangian to start from the"
+            << "    Remove processor*/" << t << "/lagrangian to start from the"
             << " undecomposed case's cloud, or restore them"
             << exit(FatalError);
+    }
+    if (byDecomposePar)
+    {
+        Info<< "sphCloud " << name() << ": the processor clouds of " << t
+            << " were written by decomposePar (particles moved onto the"
+            << " mesh): the undecomposed cloud is distributed instead" << endl;
     }
 
     bool restart = false;
@@ -86,7 +108,6 @@ bool Foam::sphCloud::readOrGenerateParallel()
                     serialTime, IOobject::MUST_READ
                 )
             );
-            const sphCloudFiles serialFiles(serialTime.path(), name());
             restart = !serialFiles.checkStart(t);
             if (restart)
             {

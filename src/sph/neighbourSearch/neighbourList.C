@@ -27,25 +27,6 @@ Foam::neighbourList::neighbourList
 {}
 
 
-bool Foam::neighbourList::valid(const UList<point>& x) const
-{
-    if (x0_.size() != x.size())
-    {
-        return false;
-    }
-    const label n = x.size();
-    scalar d2Max = 0;
-    #pragma omp parallel for schedule(static) reduction(max:d2Max)
-    for (label i = 0; i < n; ++i)
-    {
-        const scalar d2 = magSqr(x[i] - x0_[i]);
-        if (d2 > d2Max) d2Max = d2;
-    }
-    // Two particles approach by at most twice the largest displacement
-    return 4*d2Max < sqr(skin_);
-}
-
-
 bool Foam::neighbourList::valid(const sphParticles& P, const scalar ahead) const
 {
     const UList<point>& x = P.x;
@@ -156,17 +137,6 @@ void Foam::neighbourList::build(const sphParticles& P)
         x0_[a] = x[a];
     }
     ++nBuilds_;
-}
-
-
-bool Foam::neighbourList::update(const sphParticles& P)
-{
-    if (valid(P.x))
-    {
-        return false;
-    }
-    build(P);
-    return true;
 }
 
 

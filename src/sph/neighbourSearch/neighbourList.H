@@ -89,14 +89,11 @@ public:
     //- Builds since construction
     label nBuilds() const { return nBuilds_; }
 
-    //- True when the lists still hold every pair within the radius at
-    //  positions x: built for as many particles, none moved half the skin
-    bool valid(const UList<point>& x) const;
-
-    //- True when the lists will still be valid after every particle has
-    //  moved a further distance ahead: over the owned particles of all
-    //  processors (a collective call), so that every processor and a
-    //  serial run rebuild at the same steps
+    //- True when the lists hold every pair within the radius, and will
+    //  after every particle has moved a further distance ahead: built for
+    //  as many particles, none moved half the skin. Over the owned
+    //  particles of all processors (collective), so that every processor
+    //  and a serial run rebuild at the same steps.
     bool valid(const sphParticles& P, const scalar ahead) const;
 
     //- Forget the lists (after the particles are permuted)
@@ -104,9 +101,6 @@ public:
 
     //- Build the lists at the particles' current positions
     void build(const sphParticles& P);
-
-    //- Build if not valid(P.x); returns true if it built
-    bool update(const sphParticles& P);
 
     //- Fluid neighbours (of a fluid or a wall particle)
     template<class Func>

@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "cloudStatistics.H"
+#include "ListListOps.H"
 #include "sphCloudSurvey.H"
 #include "sphCloud.H"
 #include "sphCheck.H"
@@ -98,7 +99,10 @@ Foam::label Foam::functionObjects::cloudStatistics::countOutsideCells
 {
     const sphParticles& P = cloud.particles();
     const boundBox& bb = mesh_.bounds();
-    // Inside the box but in no cell: in parallel, in no processor's cell
+    // Inside the box but in no cell: in parallel, in no processor's cell.
+    // The cell search's first use is collective (tet base points): on
+    // every processor, one with no particle too
+    (void)mesh_.tetBasePtIs();
     DynamicList<point> candidates;
     for (label i = 0; i < P.nOwned(); ++i)
     {
@@ -112,19 +116,20 @@ Foam::label Foam::functionObjects::cloudStatistics::countOutsideCells
     {
         return candidates.size();
     }
+    // Every processor tests every candidate; one reduction of the flags
     List<pointField> all(Pstream::nProcs());
     all[Pstream::myProcNo()] = candidates;
     Pstream::gatherList(all);
     Pstream::scatterList(all);
-    label n = 0;
-    for (const pointField& pts : all)
+    const pointField pts(ListListOps::combine<pointField>(all, accessOp<pointField>()));
+    labelList found(pts.size(), 0);
+    forAll(pts, k)
     {
-        for (const point& x : pts)
-        {
-            if (!returnReduce(mesh_.findCell(x) >= 0, orOp<bool>())) ++n;
-        }
+        found[k] = mesh_.findCell(pts[k]) >= 0;
     }
-    return n;
+    Pstream::listCombineGather(found, maxEqOp<label>());
+    Pstream::listCombineScatter(found);
+    return pts.size() - sum(found);
 }
 
 
@@ -186,8 +191,7 @@ bool Foam::functionObjects::cloudStatistics::write()
     }
     const scalar elastic = elasticEnergy(cloud);
     file_() << time_.value() << ','
-        << returnReduce(cloud.particles().count(sphParticles::FLUID), sumOp<label>())
-        << ','
+        << cloud.nParticlesGlobal(sphParticles::FLUID) << ','
         << mass_/mass0_ - 1 << ',' << maxDensityWrite_ << ','
         << nOverLimitWrite_ << ',' << maxSpeedWrite_ << ','
         << nNonFiniteWrite_ << ',' << nOutside << ','

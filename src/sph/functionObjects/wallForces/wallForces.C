@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "wallForces.H"
+#include "sphPatchGeometry.H"
 #include "sphSampling.H"
 #include "sphCheck.H"
 #include "addToRunTimeSelectionTable.H"
@@ -42,7 +43,7 @@ void Foam::functionObjects::wallForces::makePoints(const scalar dx)
     forAll(patchNames_, pi)
     {
         const label id = pbm.findPatchID(patchNames_[pi]);
-        if (id < 0 || pbm[id].empty())
+        if (id < 0 || returnReduce(pbm[id].size(), sumOp<label>()) == 0)
         {
             FatalErrorInFunction
                 << "Unknown or empty patch " << patchNames_[pi]
@@ -53,9 +54,10 @@ void Foam::functionObjects::wallForces::makePoints(const scalar dx)
         const polyPatch& pp = pbm[id];
         patchIds_[pi] = id;
 
-        vector n = sum(pp.faceAreas());
+        // Of all processors: one may hold none of the patch's faces
+        vector n = returnReduce(sum(pp.faceAreas()), sumOp<vector>());
         n /= mag(n);
-        if (min(pp.faceNormals() & n) < 1 - 1e-6)
+        if (returnReduce(min(pp.faceNormals() & n), minOp<scalar>()) < 1 - 1e-6)
         {
             FatalErrorInFunction
                 << "Patch " << pp.name() << " of function object " << name()
@@ -79,13 +81,17 @@ void Foam::functionObjects::wallForces::makePoints(const scalar dx)
         t1 /= mag(t1);
         if (!twoD) t2 /= mag(t2);
 
-        const point o = pp.faceCentres()[0];
+        const point o = sphPatchGeometry::firstFaceCentre(pp);
         scalar lo1 = GREAT, hi1 = -GREAT, lo2 = GREAT, hi2 = -GREAT;
         for (const point& p : pp.localPoints())
         {
             lo1 = min(lo1, (p - o) & t1); hi1 = max(hi1, (p - o) & t1);
             lo2 = min(lo2, (p - o) & t2); hi2 = max(hi2, (p - o) & t2);
         }
+        reduce(lo1, minOp<scalar>());
+        reduce(lo2, minOp<scalar>());
+        reduce(hi1, maxOp<scalar>());
+        reduce(hi2, maxOp<scalar>());
         const label n1 = max(label(1), label(std::round((hi1 - lo1)/dx)));
         const label n2 = twoD ? 1 : max(label(1), label(std::round((hi2 - lo2)/dx)));
         const scalar ds1 = (hi1 - lo1)/n1;
@@ -104,7 +110,9 @@ void Foam::functionObjects::wallForces::makePoints(const scalar dx)
             else
             {
                 p += (lo2 + (j + 0.5)*ds2)*t2;
-                if (mesh_.findCell(p - 1e-3*dx*n) < 0) continue;
+                // Over the wall's face: in some processor's cell
+                const bool inside = mesh_.findCell(p - 1e-3*dx*n) >= 0;
+                if (!returnReduce(inside, orOp<bool>())) continue;
             }
             pts.append(p);
         }

@@ -68,7 +68,18 @@ void Foam::functionObjects::wallPressureProbes::findNormals()
                 }
             }
         }
-        if (patchOf_[i] < 0)
+        // The nearest face of all processors (the lowest processor of a
+        // tie) gives its normal and patch to all
+        const scalar d2Min = returnReduce(d2, minOp<scalar>());
+        const label from = returnReduce
+        (
+            d2 == d2Min && patchOf_[i] >= 0 ? Pstream::myProcNo() : labelMax,
+            minOp<label>()
+        );
+        const bool mine = from == Pstream::myProcNo();
+        normals_[i] = returnReduce(mine ? normals_[i] : vector(Zero), sumOp<vector>());
+        patchOf_[i] = returnReduce(mine ? patchOf_[i] : label(0), sumOp<label>());
+        if (from == labelMax)
         {
             FatalErrorInFunction
                 << "No wall patch for the probes of function object "

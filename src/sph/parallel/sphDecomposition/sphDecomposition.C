@@ -120,6 +120,8 @@ Foam::sphDecomposition::sphDecomposition
     bins_(bb, binWidth, active),
     binOwner_(bins_.size(), 0),
     neededBy_(bins_.size()),
+    meshHalo_(false),
+    weighted_(true),
     balanceInterval_(100),
     maxImbalance_(1.2),
     sendIndex_(Pstream::nProcs()),
@@ -133,6 +135,15 @@ Foam::sphDecomposition::sphDecomposition
     maxImbalance_ =
         sphCheck::inRange<scalar>(parDict, "maxImbalance", 1, 100, 1.2);
     methodDict_ = readMethod(mesh, parDict);
+    const word weights(parDict.getOrDefault<word>("weights", "particles"));
+    if (weights != "particles" && weights != "uniform")
+    {
+        FatalIOErrorInFunction(parDict)
+            << "Invalid parallel/weights " << weights << " in "
+            << parDict.name() << nl << "    allowed: particles or uniform"
+            << exit(FatalIOError);
+    }
+    weighted_ = weights == "particles";
 
     // The method's own checks (n's product against the processors) now,
     // before any work
@@ -159,11 +170,14 @@ void Foam::sphDecomposition::decompose
     const label nBins = bins_.size();
     // Wall particles sum over fluid neighbours only: about half the cost
     scalarField w(nBins, 0);
-    for (label i = 0; i < P.nOwned(); ++i)
+    if (weighted_)
     {
-        w[bins_.cellOf(P.x[i])] += P.isFluid(i) ? 1 : 0.5;
+        for (label i = 0; i < P.nOwned(); ++i)
+        {
+            w[bins_.cellOf(P.x[i])] += P.isFluid(i) ? 1 : 0.5;
+        }
+        Pstream::listCombineGather(w, plusEqOp<scalar>());
     }
-    Pstream::listCombineGather(w, plusEqOp<scalar>());
 
     labelList owner;
     if (Pstream::master())
@@ -212,6 +226,11 @@ Foam::scalar Foam::sphDecomposition::imbalance(const sphParticles& P) const
 
 bool Foam::sphDecomposition::balance(const sphParticles& P, const label step)
 {
+    if (!weighted_)
+    {
+        // A split of space does not change
+        return false;
+    }
     const scalar before = imbalance(P);
     if (!(before > maxImbalance_) && maxImbalance_ > 1)
     {

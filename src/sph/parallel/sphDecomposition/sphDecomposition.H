@@ -52,6 +52,7 @@ Usage
             coeffs          { n (2 1 1); }  // product = processors
             balanceInterval 100;            // steps between checks
             maxImbalance    1.2;            // largest load / mean load
+            weights         particles;      // particles | uniform (space)
         }
     \endverbatim
     By default the method and coefficients of system/decomposeParDict,
@@ -96,8 +97,11 @@ class sphDecomposition
     //- Bins holding the local mesh cells' centres and their neighbours,
     //  when a function object samples the particles onto the mesh
     labelList meshBins_;
+    bool meshHalo_;
 
     dictionary methodDict_;
+    //- Bins weighted by their particles (else all alike: a split of space)
+    bool weighted_;
     label balanceInterval_;
     scalar maxImbalance_;
 

@@ -413,10 +413,11 @@ void Foam::sphDecomposition::refresh(sphParticles& P) const
 
 bool Foam::sphDecomposition::requireMeshHalo(const fvMesh& mesh)
 {
-    if (meshBins_.size() || returnReduce(mesh.nCells() == 0, andOp<bool>()))
+    if (meshHalo_)
     {
         return false;
     }
+    meshHalo_ = true;
     boolList need(bins_.size(), false);
     for (const point& c : mesh.cellCentres())
     {

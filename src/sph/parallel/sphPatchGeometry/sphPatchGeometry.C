@@ -17,6 +17,28 @@ namespace
 
     //- The value of the undecomposed patch's first face, from the
     //  processor that holds it
+    //- decomposePar's undecomposed index + 1 (signed) of each local face,
+    //  read once and kept on the mesh
+    const labelList& faceProcAddressing(const polyMesh& mesh)
+    {
+        const word name("faceProcAddressing");
+        if (!mesh.foundObject<labelIOList>(name))
+        {
+            labelIOList* addr = new labelIOList
+            (
+                IOobject
+                (
+                    name, mesh.facesInstance(), polyMesh::meshSubDir, mesh,
+                    IOobject::MUST_READ, IOobject::NO_WRITE, true
+                )
+            );
+            addr->store();
+        }
+        return mesh.lookupObject<labelIOList>(name);
+    }
+
+    //- The value of the undecomposed patch's first face, from the
+    //  processor that holds it
     template<class Type>
     Type fromFirstFace(const polyPatch& pp, const UList<Type>& values)
     {
@@ -24,17 +46,8 @@ namespace
         {
             return values[0];
         }
-        const polyMesh& mesh = pp.boundaryMesh().mesh();
-        const labelIOList addressing
-        (
-            IOobject
-            (
-                "faceProcAddressing", mesh.facesInstance(),
-                polyMesh::meshSubDir, mesh,
-                IOobject::MUST_READ, IOobject::NO_WRITE, false
-            )
-        );
-        // Undecomposed face index of each local face: |addressing| - 1
+        const labelList& addressing =
+            faceProcAddressing(pp.boundaryMesh().mesh());
         label first = labelMax, local = -1;
         forAll(pp, k)
         {
@@ -45,13 +58,10 @@ namespace
                 local = k;
             }
         }
-        const label globalFirst = returnReduce(first, minOp<label>());
-        Type v = (first == globalFirst && local >= 0) ? values[local] : Zero;
         // One processor holds the face: a sum of it and zeros is exact
-        const label holders =
-            returnReduce(label(first == globalFirst && local >= 0), sumOp<label>());
-        reduce(v, sumOp<Type>());
-        return holders > 0 ? v/holders : v;
+        const label globalFirst = returnReduce(first, minOp<label>());
+        const bool holder = local >= 0 && first == globalFirst;
+        return returnReduce(holder ? values[local] : Type(Zero), sumOp<Type>());
     }
 }
 

@@ -121,7 +121,7 @@ void checkNeighbourList(const pointField& x, const boundBox& bb, const scalar R,
     neighbourList nbrs(bb, R, skin, active);
     nbrs.build(P);
     SPH_CHECK(listMismatches(P, nbrs, R) == 0);
-    SPH_CHECK(nbrs.valid(P.x));
+    SPH_CHECK(nbrs.valid(P, 0));
 
     // Fluid moved by less than half the skin: valid, still exact
     const label dim = active.z() > 0 ? 3 : 2;
@@ -131,16 +131,19 @@ void checkNeighbourList(const pointField& x, const boundBox& bb, const scalar R,
         vector d(rnd.sample01<scalar>() - 0.5, rnd.sample01<scalar>() - 0.5, dim == 3 ? rnd.sample01<scalar>() - 0.5 : 0);
         P.x[i] += (0.45*skin/max(mag(d), SMALL))*d;
     }
-    SPH_CHECK(nbrs.valid(P.x));
+    SPH_CHECK(nbrs.valid(P, 0));
     SPH_CHECK(listMismatches(P, nbrs, R) == 0);
-    SPH_CHECK(nbrs.update(P) == false && nbrs.nBuilds() == 1);
+    SPH_CHECK(nbrs.nBuilds() == 1);
+    // ... but not for a step that may move them a tenth of the skin more
+    SPH_CHECK(!nbrs.valid(P, 0.1*skin));
 
     // One particle moved by more than half the skin: a rebuild
     label f = 0;
     while (!P.isFluid(f)) ++f;
     P.x[f] += vector(0.6*skin, 0, 0);
-    SPH_CHECK(!nbrs.valid(P.x));
-    SPH_CHECK(nbrs.update(P) && nbrs.nBuilds() == 2);
+    SPH_CHECK(!nbrs.valid(P, 0));
+    nbrs.build(P);
+    SPH_CHECK(nbrs.valid(P, 0) && nbrs.nBuilds() == 2);
     SPH_CHECK(listMismatches(P, nbrs, R) == 0);
 }
 
