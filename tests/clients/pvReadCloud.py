@@ -1,8 +1,10 @@
 """ParaView (pvpython, no display) opens a written sphFoam case with its
 built-in OpenFOAM reader and the solver's .pvd series, and sees every
-particle with its fields at the latest time.
+particle with its fields at the latest time. With --decomposed, a parallel
+run's case: the reader's Decomposed Case (processor clouds) and the .pvd of
+.pvtp pieces.
 
-    pvpython pvReadCloud.py CASE"""
+    pvpython pvReadCloud.py CASE [--decomposed]"""
 import os
 import re
 import sys
@@ -10,6 +12,7 @@ from paraview.simple import OpenFOAMReader, PVDReader
 from paraview import servermanager
 
 case = sys.argv[1]
+decomposed = '--decomposed' in sys.argv[2:]
 log = open(os.path.join(case, 'log.sphFoam')).read()
 expected = int(re.search(r'sphCloud: (\d+) particles \(', log).group(1))
 fields = ['U', 'rho', 'p', 'kind', 'origId']
@@ -18,6 +21,8 @@ ok = True
 foam = os.path.join(case, 'case.foam')
 open(foam, 'a').close()
 r = OpenFOAMReader(FileName=foam)
+if decomposed:
+    r.CaseType = 'Decomposed Case'
 r.UpdatePipelineInformation()
 regions = list(r.GetProperty('MeshRegions').Available)
 print('regions', regions)
@@ -28,10 +33,20 @@ r.LagrangianArrays = r.LagrangianArrays.Available
 times = list(r.TimestepValues)
 r.UpdatePipeline(times[-1])
 data = servermanager.Fetch(r)
-block = data.GetBlock(0)
-while block is not None and block.IsA('vtkMultiBlockDataSet'):
-    block = block.GetBlock(0)
-n = block.GetNumberOfPoints()
+
+
+def leaves(b):
+    # The particle sets of the (possibly nested) multiblock
+    if b is None:
+        return []
+    if b.IsA('vtkMultiBlockDataSet'):
+        return [l for i in range(b.GetNumberOfBlocks()) for l in leaves(b.GetBlock(i))]
+    return [b]
+
+
+blocks = leaves(data)
+n = sum(b.GetNumberOfPoints() for b in blocks)
+block = blocks[0]
 arrays = [block.GetPointData().GetArrayName(i) for i in range(block.GetPointData().GetNumberOfArrays())]
 print('OpenFOAM reader: time', times[-1], 'points', n, 'arrays', arrays)
 ok &= n == expected and all(f in arrays for f in fields)
@@ -45,8 +60,9 @@ arrays = [d.GetPointData().GetArrayName(i) for i in range(d.GetPointData().GetNu
 print('pvd: %d times, last %g, points %d, verts %d, arrays %s'
       % (len(pvdTimes), pvdTimes[-1], d.GetNumberOfPoints(), d.GetNumberOfCells(), arrays))
 ok &= d.GetNumberOfPoints() == expected and d.GetNumberOfCells() == expected
-nTimes = len([t for t in os.listdir(case)
-              if re.match(r'^[0-9.e+-]+$', t) and os.path.isdir(os.path.join(case, t, 'lagrangian'))])
+where = os.path.join(case, 'processor0') if decomposed else case
+nTimes = len([t for t in os.listdir(where)
+              if re.match(r'^[0-9.e+-]+$', t) and os.path.isdir(os.path.join(where, t, 'lagrangian'))])
 print('time directories with a cloud:', nTimes)
 ok &= len(pvdTimes) == nTimes and all(f in arrays for f in fields)
 
