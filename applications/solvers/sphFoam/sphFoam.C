@@ -152,8 +152,10 @@ int main(int argc, char *argv[])
     {
         Info<< "Parallel: " << Pstream::nProcs() << " processors, "
             << cloud.decomposition()->nBalances() << " deals of the bins, "
-            << cloud.decomposition()->nMigrated() << " particle migrations"
-            << nl << endl;
+            << cloud.decomposition()->nMigrated() << " particle migrations, "
+            << returnReduce(cloud.particles().nGhosts, sumOp<label>())
+            << " ghosts held (all processors) for "
+            << cloud.nParticlesGlobal() << " particles" << nl << endl;
     }
 
     return 0;
