@@ -93,8 +93,7 @@ int main(int argc, char *argv[])
         {
             wordList missing;
             const sphCloudFiles files(procTimes[proci].path(), cloudName);
-            const fileName dir(files.cloudDir(tn));
-            if (isFile(dir/"coordinates") && !isFile(dir/"positions"))
+            if (files.byDecomposePar(tn))
             {
                 Info<< "Time = " << tn << ": processor" << proci << "'s"
                     << " cloud was written by decomposePar, not sphFoam:"

@@ -471,11 +471,11 @@ Foam::scalar Foam::sphCloud::maxDeltaT()
 
 void Foam::sphCloud::acousticStep(const scalar t0, const scalar dt)
 {
-    // Moving walls at each stage time of the integrator and at the end;
-    // the wall model constrains the wall state after each stage
     // Lists (and ghosts) that last the step, or rebuilt now: every
     // processor decides alike, so that a serial run rebuilds at the same
-    // steps
+    // steps. Moving walls at each stage time of the integrator and at the
+    // end; the wall model constrains the wall state after each stage; the
+    // ghosts copy their owners after each change
     if (!neighbours_->valid(particles_, 2*dt*uMaxAll_ + sqr(dt)*aMaxAll_))
     {
         rebuild();
@@ -577,14 +577,14 @@ void Foam::sphCloud::evolve()
 
 void Foam::sphCloud::report(Ostream& os) const
 {
-    const sphCloudSurvey s
+    sphCloudSurvey s
     (
         particles_, params_.rho0, maxDensityVariation_, domain_, params_.g
     );
+    s.reduceAll();
     os  << "particles " << nParticlesGlobal()
-        << "  max|U| " << returnReduce(s.maxSpeed, maxOp<scalar>())
-        << "  max|rho/rho0-1| "
-        << returnReduce(s.maxDensityDeviation, maxOp<scalar>());
+        << "  max|U| " << s.maxSpeed
+        << "  max|rho/rho0-1| " << s.maxDensityDeviation;
 }
 
 
@@ -613,8 +613,8 @@ void Foam::sphCloud::requireMeshHalo()
 {
     if (decomp_ && decomp_->requireMeshHalo(mesh_))
     {
-        // At the positions the lists were built at (the function objects
-        // are made at the start): the same lists, the same sums
+        // Called at a write, after which the lists are rebuilt anyway: at
+        // the same positions, so the same lists and sums as without it
         rebuild();
     }
 }

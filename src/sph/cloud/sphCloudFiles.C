@@ -66,6 +66,13 @@ Foam::fileName Foam::sphCloudFiles::cloudDir(const word& timeName) const
 }
 
 
+bool Foam::sphCloudFiles::byDecomposePar(const word& timeName) const
+{
+    const fileName dir(cloudDir(timeName));
+    return isFile(dir/"coordinates") && !fileOrGz(dir/"positions");
+}
+
+
 Foam::fileName Foam::sphCloudFiles::markerPath(const word& timeName) const
 {
     return caseDir_/timeName/"uniform"/cloud::prefix/cloudName_/markerName;

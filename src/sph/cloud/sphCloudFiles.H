@@ -69,6 +69,10 @@ public:
     //- <time>/lagrangian/<cloud>
     fileName cloudDir(const word& timeName) const;
 
+    //- Does the time hold decomposePar's cloud (coordinates, no
+    //  positions: the particles moved onto the mesh), not sphFoam's
+    bool byDecomposePar(const word& timeName) const;
+
     //- <time>/uniform/lagrangian/<cloud>/cloudProperties
     fileName markerPath(const word& timeName) const;
 

@@ -35,11 +35,8 @@ bool Foam::sphCloud::readOrGenerateParallel()
     // decomposePar's cloud (coordinates, no positions: the particles
     // moved onto the mesh) is not read: the undecomposed cloud it came
     // from is distributed instead, the usual decomposePar -latestTime flow
-    const fileName dir(files.cloudDir(t));
-    const bool byDecomposePar = returnReduce
-    (
-        isFile(dir/"coordinates") && !isFile(dir/"positions"), orOp<bool>()
-    );
+    const bool byDecomposePar =
+        returnReduce(files.byDecomposePar(t), orOp<bool>());
     wordList missing;
     if
     (

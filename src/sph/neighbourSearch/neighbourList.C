@@ -30,9 +30,9 @@ Foam::neighbourList::neighbourList
 bool Foam::neighbourList::valid(const sphParticles& P, const scalar ahead) const
 {
     const UList<point>& x = P.x;
-    bool sized = x0_.size() == x.size();
-    scalar dMax = 0;
-    if (sized)
+    // Lists built for other particles (or forgotten) count as moved far
+    scalar dMax = GREAT;
+    if (x0_.size() == x.size())
     {
         const label n = P.nOwned();
         scalar d2Max = 0;
@@ -44,10 +44,10 @@ bool Foam::neighbourList::valid(const sphParticles& P, const scalar ahead) const
         }
         dMax = Foam::sqrt(d2Max) + ahead;
     }
-    // Outside the OpenMP region: MPI runs single-threaded
-    reduce(sized, andOp<bool>());
+    // Outside the OpenMP region: MPI runs single-threaded. Two particles
+    // approach by at most twice the largest displacement
     reduce(dMax, maxOp<scalar>());
-    return sized && 2*dMax < skin_;
+    return 2*dMax < skin_;
 }
 
 

@@ -147,7 +147,7 @@ Foam::sphDecomposition::sphDecomposition
 
     // The method's own checks (n's product against the processors) now,
     // before any work
-    decompositionMethod::New(methodDict_);
+    method_ = decompositionMethod::New(methodDict_);
 
     Info<< "sphDecomposition: " << Pstream::nProcs() << " processors, "
         << bins_.size() << " bins " << bins_.nCells() << ", method "
@@ -159,6 +159,10 @@ Foam::sphDecomposition::sphDecomposition
 }
 
 
+Foam::sphDecomposition::~sphDecomposition()
+{}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::sphDecomposition::decompose
@@ -168,13 +172,12 @@ void Foam::sphDecomposition::decompose
 )
 {
     const label nBins = bins_.size();
-    // Wall particles sum over fluid neighbours only: about half the cost
     scalarField w(nBins, 0);
     if (weighted_)
     {
         for (label i = 0; i < P.nOwned(); ++i)
         {
-            w[bins_.cellOf(P.x[i])] += P.isFluid(i) ? 1 : 0.5;
+            w[bins_.cellOf(P.x[i])] += load(P, i);
         }
         Pstream::listCombineGather(w, plusEqOp<scalar>());
     }
@@ -193,7 +196,7 @@ void Foam::sphDecomposition::decompose
         // method takes its points as distributed over the processors
         const bool parRun = Pstream::parRun();
         Pstream::parRun() = false;
-        owner = decompositionMethod::New(methodDict_)->decompose(centres, w);
+        owner = method_->decompose(centres, w);
         Pstream::parRun() = parRun;
     }
     Pstream::scatter(owner);
@@ -213,13 +216,13 @@ void Foam::sphDecomposition::decompose
 
 Foam::scalar Foam::sphDecomposition::imbalance(const sphParticles& P) const
 {
-    scalar load = 0;
+    scalar mine = 0;
     for (label i = 0; i < P.nOwned(); ++i)
     {
-        load += P.isFluid(i) ? 1 : 0.5;
+        mine += load(P, i);
     }
-    const scalar largest = returnReduce(load, maxOp<scalar>());
-    const scalar total = returnReduce(load, sumOp<scalar>());
+    const scalar largest = returnReduce(mine, maxOp<scalar>());
+    const scalar total = returnReduce(mine, sumOp<scalar>());
     return total > 0 ? largest*Pstream::nProcs()/total : 1;
 }
 

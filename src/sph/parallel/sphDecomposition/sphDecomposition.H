@@ -77,6 +77,8 @@ SourceFiles
 namespace Foam
 {
 
+class decompositionMethod;
+
 class sphDecomposition
 {
     //- The bins: geometry only (never built)
@@ -100,6 +102,7 @@ class sphDecomposition
     bool meshHalo_;
 
     dictionary methodDict_;
+    autoPtr<decompositionMethod> method_;
     //- Bins weighted by their particles (else all alike: a split of space)
     bool weighted_;
     label balanceInterval_;
@@ -128,6 +131,13 @@ class sphDecomposition
         //  binOwner_ or meshBins_ change)
         void findNeeds();
 
+        //- A particle's share of a processor's work: wall particles sum
+        //  over fluid neighbours only, about half a fluid particle's
+        static scalar load(const sphParticles& P, const label i)
+        {
+            return P.isFluid(i) ? 1 : 0.5;
+        }
+
         //- Debug check after buildHalo: every particle of any processor
         //  within two bin widths of an owned one is held here, once
         void checkHalo(const sphParticles& P) const;
@@ -145,6 +155,8 @@ public:
         const scalar binWidth,
         const Vector<label>& active
     );
+
+    ~sphDecomposition();
 
     // Access
 

@@ -91,18 +91,13 @@ namespace
                 P.kind[i] = kind[k];
                 P.origId[i] = origId[k];
                 P.patch[i] = patch[k];
-                if (dUdt.size() == n)
-                {
-                    R.dUdt[i] = dUdt[k];
-                    R.drhodt[i] = drhodt[k];
-                    R.xsph[i] = xsph[k];
-                }
-                else
-                {
-                    R.dUdt[i] = Zero;
-                    R.drhodt[i] = 0;
-                    R.xsph[i] = Zero;
-                }
+            }
+            // The rates where they travelled (R.setSize zeroed the rest)
+            forAll(dUdt, k)
+            {
+                R.dUdt[n0 + k] = dUdt[k];
+                R.drhodt[n0 + k] = drhodt[k];
+                R.xsph[n0 + k] = xsph[k];
             }
         }
     };
