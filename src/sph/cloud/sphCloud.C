@@ -277,6 +277,10 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     {
         generate(mesh_);
     }
+    // Generated particles are sorted by cell before the first write; read
+    // ones keep the order they were written in, so that a restarted run
+    // writes its files byte for byte as the straight run does
+    reorderDue_ = !restart;
 
     if (nParticlesGlobal(sphParticles::FLUID) == 0)
     {
