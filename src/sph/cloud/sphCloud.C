@@ -175,6 +175,13 @@ void Foam::sphCloud::evaluate(const scalar t)
 }
 
 
+bool Foam::sphCloud::sortScheduledAfter(const label step) const
+{
+    // Dual criteria: after every advection step; else every reorderInterval
+    return advectionCoeff_ > 0 || step % reorderInterval_ == 0;
+}
+
+
 void Foam::sphCloud::reorder()
 {
     reorderDue_ = true;
@@ -278,9 +285,11 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
         generate(mesh_);
     }
     // Generated particles are sorted by cell before the first write; read
-    // ones keep the order they were written in, so that a restarted run
-    // writes its files byte for byte as the straight run does
-    reorderDue_ = !restart;
+    // ones keep the order they were written in unless the step they were
+    // written at scheduled a sort (the straight run sorts them before its
+    // next step), so that a restarted run writes its files byte for byte
+    // as the straight run does
+    reorderDue_ = !restart || sortScheduledAfter(stepIndex_);
 
     if (nParticlesGlobal(sphParticles::FLUID) == 0)
     {
@@ -545,15 +554,14 @@ void Foam::sphCloud::evolve()
             t += dt;
         }
         ++nAdvectionSteps_;
-        reorder();
     }
     else
     {
         acousticStep(t0, t1 - t0);
-        if (stepIndex_ % reorderInterval_ == 0)
-        {
-            reorder();
-        }
+    }
+    if (sortScheduledAfter(stepIndex_))
+    {
+        reorder();
     }
 
     // Load balance: checked when the step count passes a multiple of the

@@ -245,7 +245,10 @@ class sphCloud
         //- One integrator step from t0 to t0 + dt, with the divergence check
         void acousticStep(const scalar t0, const scalar dt);
 
-        //- Sort all particle fields by cell
+        //- Whether the end of step 'step' schedules a sort by cell
+        bool sortScheduledAfter(const label step) const;
+
+        //- Sort all particle fields by cell (at the next rebuild)
         void reorder();
 
         //- Stop with a diagnosis if the state is not finite, has leaked
