@@ -16,9 +16,27 @@ License
 #include "IFstream.H"
 #include <cmath>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace Foam
 {
     defineTypeNameAndDebug(sphCloud, 0);
+}
+
+
+namespace
+{
+    // OMP_NUM_THREADS, for the log
+    int threadsPerProcess()
+    {
+        #ifdef _OPENMP
+        return omp_get_max_threads();
+        #else
+        return 1;
+        #endif
+    }
 }
 
 
@@ -393,7 +411,10 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
         << nParticlesGlobal(sphParticles::MOVING_WALL) << " moving wall), "
         << params_.nDim << "D, dx " << params_.dx << ", h " << params_.h
         << ", kernel " << kernel_->type() << ", c0 " << params_.c0
-        << ", " << bytesPerParticle() << " bytes/particle" << nl << endl;
+        << ", " << bytesPerParticle() << " bytes/particle" << nl
+        << "sphCloud " << name() << ": " << Pstream::nProcs()
+        << (Pstream::parRun() ? " processes" : " process") << " x "
+        << threadsPerProcess() << " OpenMP threads" << nl << endl;
 
     // Owned particles sorted, ghosts shipped (parallel), lists built
     rebuild();
