@@ -188,6 +188,8 @@ void Foam::sphCloud::evaluate(const scalar t)
         boundary_->velocity(particles_), boundary_->evolvesWallDensity(),
         rates_
     );
+    // The pair loops rate the owned particles only
+    rates_.zeroFrom(particles_.nOwned());
     ratesCurrent_ = true;
     ++nEvaluations_;
 }

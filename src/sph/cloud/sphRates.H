@@ -40,6 +40,18 @@ struct sphRates
         drhodt.setSize(n, Zero);
         xsph.setSize(n, Zero);
     }
+
+    //- Zero the rates of particles [start, size): the ghosts, whose rates
+    //  are their owners' business (the refresh overwrites their state)
+    void zeroFrom(const label start)
+    {
+        for (label i = start; i < dUdt.size(); ++i)
+        {
+            dUdt[i] = Zero;
+            drhodt[i] = 0;
+            xsph[i] = Zero;
+        }
+    }
 };
 
 } // End namespace Foam

@@ -207,7 +207,8 @@ public:
         return 2*sizeof(scalar);
     }
 
-    //- Rates of all particles; p must be up to date, and the wall
+    //- Rates of the owned particles (a ghost's are left to its owner);
+    //  every particle's p must be up to date, and the wall
     //  particles' p, rho set by the wall model. Uwall: the velocity each
     //  wall particle presents to the viscous term (and the Riemann states);
     //  wallDensity: whether wall particles evolve a density.

@@ -55,7 +55,8 @@ void Foam::weaklyCompressible
 {
     typedef Vector<Real> vec;
 
-    const label n = P.size();
+    // Owned particles only: a ghost's rates are its owner's
+    const label n = P.nOwned();
     const UList<point>& x = P.x;
     const UList<vector>& U = P.U;
     const UList<scalar>& rho = P.rho;

@@ -13,6 +13,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "sphDecomposition.H"
+#include "bitSet.H"
 #include "PstreamBuffers.H"
 #include "UIPstream.H"
 #include "UOPstream.H"
@@ -413,20 +414,15 @@ bool Foam::sphDecomposition::requireMeshHalo(const fvMesh& mesh)
         return false;
     }
     meshHalo_ = true;
-    boolList need(bins_.size(), false);
+    bitSet need(bins_.size());
     for (const point& c : mesh.cellCentres())
     {
         forEachBinNear
         (
-            bins_, bins_.cellOf(c), 1, [&need](const label b) { need[b] = true; }
+            bins_, bins_.cellOf(c), 1, [&need](const label b) { need.set(b); }
         );
     }
-    DynamicList<label> bins;
-    forAll(need, b)
-    {
-        if (need[b]) bins.append(b);
-    }
-    meshBins_.transfer(bins);
+    meshBins_ = need.sortedToc();
     findNeeds();
     return true;
 }
