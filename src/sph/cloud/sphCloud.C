@@ -240,8 +240,12 @@ void Foam::sphCloud::rebuild()
     if (decomp_)
     {
         decomp_->buildHalo(particles_, rates_);
+        neighbours_->build(particles_, decomp_->unlistedGhosts(particles_));
     }
-    neighbours_->build(particles_);
+    else
+    {
+        neighbours_->build(particles_);
+    }
 }
 
 

@@ -51,7 +51,7 @@ bool Foam::neighbourList::valid(const sphParticles& P, const scalar ahead) const
 }
 
 
-void Foam::neighbourList::build(const sphParticles& P)
+void Foam::neighbourList::build(const sphParticles& P, const bitSet& unlisted)
 {
     const label n = P.size();
     const UList<point>& x = P.x;
@@ -83,6 +83,10 @@ void Foam::neighbourList::build(const sphParticles& P)
     auto sweep = [&](const label a, auto&& add)
     {
         label nAll = 0;
+        if (unlisted.test(a))
+        {
+            return labelPair(0, 0);
+        }
         fluidCells_.forEachNear
         (
             x[a], x,

@@ -41,6 +41,7 @@ SourceFiles
 
 #include "linkedCellList.H"
 #include "sphParticles.H"
+#include "bitSet.H"
 
 namespace Foam
 {
@@ -99,8 +100,9 @@ public:
     //- Forget the lists (after the particles are permuted)
     void invalidate() { x0_.clear(); }
 
-    //- Build the lists at the particles' current positions
-    void build(const sphParticles& P);
+    //- Build the lists at the particles' current positions; the particles
+    //  in unlisted (ghosts that only lend their state) get empty lists
+    void build(const sphParticles& P, const bitSet& unlisted = bitSet());
 
     //- Fluid neighbours (of a fluid or a wall particle)
     template<class Func>

@@ -25,18 +25,20 @@ Description
     Ghosts: copies of the particles in the bins within two bins of a
     processor's own (a 5x5 or 5x5x5 stencil). One bin of reach gives an
     owned particle its neighbours; the second gives those neighbours
-    theirs, which what they pass on needs: a wall particle's Adami pressure
-    and the density gradients of delta-SPH are sums over its own
-    neighbours. A particle moves less than half the skin between rebuilds
-    (neighbourList), so the set stays complete until the next rebuild.
-    With a mesh halo (sphToMesh), a processor also gets the particles
-    within one bin of the bins its mesh cells' centres lie in.
+    theirs, which a wall neighbour's Adami pressure (a sum over its own
+    fluid neighbours) needs. A particle moves less than half the skin
+    between rebuilds (neighbourList), so the set stays complete until the
+    next rebuild. With a mesh halo (sphToMesh), a processor also gets the
+    particles within two bins of the bins its mesh cells' centres lie in
+    (one for the sampling's sums, one more for the wall pressures of the
+    wall particles those read).
 
     Each rebuild: migrate, sort the owned particles, build the send lists
     and ship the ghosts (x U rho p m kind origId patch); each evaluation
-    and step end: refresh the ghosts (x U rho). The pair loops, wall model
-    and integrator then run over owned and ghost particles alike; the
-    ghosts' own rates are never used.
+    and step end: refresh the ghosts (x U rho). The pair loops rate the
+    owned particles only; neighbour lists and the wall model cover the
+    ghosts within one bin of the owned bins (and those the mesh sampling
+    reads); the other ghosts only lend their state.
 
     Load balance: every balanceInterval steps, when the largest
     processor's load (fluid particles plus half the wall particles) is
@@ -73,6 +75,7 @@ SourceFiles
 #include "sphParticles.H"
 #include "sphRates.H"
 #include "fvMesh.H"
+#include "bitSet.H"
 
 namespace Foam
 {
@@ -96,10 +99,19 @@ class sphDecomposition
     //  bin this processor owns (empty elsewhere)
     labelListList neededBy_;
 
-    //- Bins holding the local mesh cells' centres and their neighbours,
-    //  when a function object samples the particles onto the mesh
+    //- When a function object samples the particles onto the mesh: the
+    //  bins it reads (those of the local cells' centres and the next),
+    //  and the bins within two of those, whose particles the wall model
+    //  of the read ones sums over
+    bitSet meshReadBins_;
     labelList meshBins_;
     bool meshHalo_;
+
+    //- Bins of the ghosts that need neighbour lists: within one of an
+    //  owned bin (an owned particle's neighbours, whose wall pressures
+    //  Adami's model sums over their own neighbours), or read by the mesh
+    //  sampling. The other ghosts only lend their state
+    bitSet listedBins_;
 
     dictionary methodDict_;
     autoPtr<decompositionMethod> method_;
@@ -127,8 +139,8 @@ class sphDecomposition
             const dictionary& parDict
         ) const;
 
-        //- For each processor, the bins it needs of this one's (after
-        //  binOwner_ or meshBins_ change)
+        //- For each processor, the bins it needs of this one's, and the
+        //  ghost bins this one lists (after binOwner_ or meshBins_ change)
         void findNeeds();
 
         //- A particle's share of a processor's work: wall particles sum
@@ -182,6 +194,10 @@ public:
 
         //- Owned particles this one sends as ghosts, to each processor
         const labelListList& sendIndex() const { return sendIndex_; }
+
+        //- The ghosts that need no neighbour list of their own: neither
+        //  an owned particle's neighbour nor read by the mesh sampling
+        bitSet unlistedGhosts(const sphParticles& P) const;
 
     // Collective operations (every processor calls them)
 

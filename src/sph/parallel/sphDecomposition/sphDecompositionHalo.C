@@ -103,7 +103,7 @@ namespace
         }
     };
 
-    //- The 5^d block of bins about bin b (two bins each way, clamped)
+    //- The bins within reach of bin b in every direction (clamped)
     template<class Func>
     void forEachBinNear
     (
@@ -145,7 +145,9 @@ void Foam::sphDecomposition::findNeeds()
         if (!l.found(proci)) l.append(proci);
     };
 
-    // Bins within two of another processor's bins
+    // Bins within two of another processor's bins; the ghost bins within
+    // one of this one's are listed, as are the mesh sampling's
+    listedBins_ = meshReadBins_;
     forAll(binOwner_, b)
     {
         if (binOwner_[b] != me) continue;
@@ -157,6 +159,7 @@ void Foam::sphDecomposition::findNeeds()
                 if (binOwner_[c] != me) add(neededBy_[b], binOwner_[c]);
             }
         );
+        forEachBinNear(bins_, b, 1, [&](const label c) { listedBins_.set(c); });
     }
 
     // Bins about other processors' mesh cells: each tells the owners
@@ -407,6 +410,23 @@ void Foam::sphDecomposition::refresh(sphParticles& P) const
 }
 
 
+Foam::bitSet Foam::sphDecomposition::unlistedGhosts
+(
+    const sphParticles& P
+) const
+{
+    bitSet unlisted(P.size());
+    for (label i = P.nOwned(); i < P.size(); ++i)
+    {
+        if (!listedBins_.test(bins_.cellOf(P.x[i])))
+        {
+            unlisted.set(i);
+        }
+    }
+    return unlisted;
+}
+
+
 bool Foam::sphDecomposition::requireMeshHalo(const fvMesh& mesh)
 {
     if (meshHalo_)
@@ -414,13 +434,19 @@ bool Foam::sphDecomposition::requireMeshHalo(const fvMesh& mesh)
         return false;
     }
     meshHalo_ = true;
-    bitSet need(bins_.size());
+    meshReadBins_.resize(bins_.size());
     for (const point& c : mesh.cellCentres())
     {
         forEachBinNear
         (
-            bins_, bins_.cellOf(c), 1, [&need](const label b) { need.set(b); }
+            bins_, bins_.cellOf(c), 1,
+            [this](const label b) { meshReadBins_.set(b); }
         );
+    }
+    bitSet need(bins_.size());
+    for (const label b : meshReadBins_)
+    {
+        forEachBinNear(bins_, b, 1, [&need](const label c) { need.set(c); });
     }
     meshBins_ = need.sortedToc();
     findNeeds();
