@@ -53,6 +53,39 @@ Usage
 #include "sphDecomposition.H"
 #include "clockTime.H"
 
+// The balance as measured: each processor's particle work (no waits in
+// it) and what it owned, the busiest against the mean; every processor
+// listed up to 16 of them
+void printBalance(const Foam::sphCloud& cloud)
+{
+    using namespace Foam;
+    List<scalar> work(Pstream::nProcs());
+    List<Pair<scalar>> owned(Pstream::nProcs());
+    work[Pstream::myProcNo()] = cloud.computeTime();
+    owned[Pstream::myProcNo()] = cloud.meanOwned();
+    Pstream::gatherList(work);
+    Pstream::gatherList(owned);
+    if (!Pstream::master())
+    {
+        return;
+    }
+    Info<< "Particle work (lists, wall model, pair loops): busiest processor "
+        << max(work) << " s, mean " << average(work) << " s ("
+        << max(work)/max(average(work), VSMALL) << " x the mean)" << nl;
+    if (Pstream::nProcs() <= 16)
+    {
+        forAll(work, proci)
+        {
+            Info<< "    processor" << proci << ": " << work[proci] << " s, "
+                << owned[proci].first() << " fluid and "
+                << owned[proci].second() << " wall particles owned (mean)"
+                << nl;
+        }
+    }
+    Info<< endl;
+}
+
+
 int main(int argc, char *argv[])
 {
     argList::addNote
@@ -155,7 +188,14 @@ int main(int argc, char *argv[])
             << cloud.decomposition()->nMigrated() << " particle migrations, "
             << returnReduce(cloud.particles().nGhosts, sumOp<label>())
             << " ghosts held (all processors) for "
-            << cloud.nParticlesGlobal() << " particles" << nl << endl;
+            << cloud.nParticlesGlobal() << " particles" << endl;
+        printBalance(cloud);
+    }
+    else
+    {
+        Info<< "Particle work (lists, wall model, pair loops): "
+            << cloud.computeTime() << " s of the time loop's " << loopTime
+            << " s" << nl << endl;
     }
 
     return 0;

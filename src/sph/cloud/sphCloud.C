@@ -14,6 +14,7 @@ License
 #include "uniformDimensionedFields.H"
 #include "Time.H"
 #include "IFstream.H"
+#include <chrono>
 #include <cmath>
 
 #ifdef _OPENMP
@@ -36,6 +37,18 @@ namespace
         #else
         return 1;
         #endif
+    }
+
+    // Run f, adding its wall time to total (s)
+    template<class F>
+    void timed(Foam::scalar& total, F&& f)
+    {
+        const auto t0 = std::chrono::steady_clock::now();
+        f();
+        total += std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - t0
+        ).count();
     }
 }
 
@@ -174,22 +187,31 @@ void Foam::sphCloud::evaluate(const scalar t)
         }
         else
         {
-            neighbours_->build(particles_);
+            timed(computeTime_, [&]{ neighbours_->build(particles_); });
         }
     }
-    eos_->pressure(particles_.rho, particles_.p);
-    boundary_->correct
+    timed
     (
-        particles_, *neighbours_, *eos_, g_, motion_.get(), t
+        computeTime_,
+        [&]
+        {
+            eos_->pressure(particles_.rho, particles_.p);
+            boundary_->correct
+            (
+                particles_, *neighbours_, *eos_, g_, motion_.get(), t
+            );
+            interaction_->rates
+            (
+                particles_, *neighbours_, g_,
+                boundary_->velocity(particles_),
+                boundary_->evolvesWallDensity(), rates_
+            );
+            // The pair loops rate the owned particles only
+            rates_.zeroFrom(particles_.nOwned());
+        }
     );
-    interaction_->rates
-    (
-        particles_, *neighbours_, g_,
-        boundary_->velocity(particles_), boundary_->evolvesWallDensity(),
-        rates_
-    );
-    // The pair loops rate the owned particles only
-    rates_.zeroFrom(particles_.nOwned());
+    fluidEvaluations_ += ownedKinds_.first();
+    wallEvaluations_ += ownedKinds_.second();
     ratesCurrent_ = true;
     ++nEvaluations_;
 }
@@ -240,11 +262,18 @@ void Foam::sphCloud::rebuild()
     if (decomp_)
     {
         decomp_->buildHalo(particles_, rates_);
-        neighbours_->build(particles_, decomp_->unlistedGhosts(particles_));
+        const bitSet unlisted(decomp_->unlistedGhosts(particles_));
+        timed(computeTime_, [&]{ neighbours_->build(particles_, unlisted); });
     }
     else
     {
-        neighbours_->build(particles_);
+        timed(computeTime_, [&]{ neighbours_->build(particles_); });
+    }
+    // What this processor owns until the next migration
+    ownedKinds_ = labelPair(0, 0);
+    for (label i = 0; i < particles_.nOwned(); ++i)
+    {
+        ++(particles_.isFluid(i) ? ownedKinds_.first() : ownedKinds_.second());
     }
 }
 
@@ -282,6 +311,10 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     reorderInterval_(20),
     nSteps_(0),
     nEvaluations_(0),
+    computeTime_(0),
+    fluidEvaluations_(0),
+    wallEvaluations_(0),
+    ownedKinds_(0, 0),
     nAdvectionSteps_(0),
     stepIndex_(0),
     lastDt_(0),

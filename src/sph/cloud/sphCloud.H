@@ -183,6 +183,14 @@ class sphCloud
     //- Steps of this run
     label nSteps_;
     label nEvaluations_;
+    //- Wall time of this processor's particle work (neighbour lists,
+    //  equation of state, wall model, pair loops: no communication inside,
+    //  so that in parallel the processors' times show the balance), and
+    //  its owned fluid and wall particles summed over the evaluations
+    scalar computeTime_;
+    scalar fluidEvaluations_;
+    scalar wallEvaluations_;
+    labelPair ownedKinds_;
     label nAdvectionSteps_;
     //- Steps since the particles were generated (kept across restarts)
     label stepIndex_;
@@ -331,6 +339,17 @@ public:
 
         //- Force evaluations (every particle's rates) since the start
         label nEvaluations() const { return nEvaluations_; }
+
+        //- This processor's time in particle work since the start (s)
+        scalar computeTime() const { return computeTime_; }
+
+        //- This processor's owned fluid and wall particles, averaged over
+        //  the evaluations
+        Pair<scalar> meanOwned() const
+        {
+            const scalar n = max(nEvaluations_, label(1));
+            return Pair<scalar>(fluidEvaluations_/n, wallEvaluations_/n);
+        }
 
         //- Advection steps (dual-criteria time stepping; else 0)
         label nAdvectionSteps() const { return nAdvectionSteps_; }

@@ -41,7 +41,7 @@ Description
     reads); the other ghosts only lend their state.
 
     Load balance: every balanceInterval steps, when the largest
-    processor's load (fluid particles plus half the wall particles) is
+    processor's load (fluid particles plus 0.05 per wall particle) is
     more than maxImbalance times the mean, the bins are dealt again with
     the current weights and the particles migrate.
 
@@ -143,11 +143,14 @@ class sphDecomposition
         //  ghost bins this one lists (after binOwner_ or meshBins_ change)
         void findNeeds();
 
-        //- A particle's share of a processor's work: wall particles sum
-        //  over fluid neighbours only, about half a fluid particle's
+        //- A particle's share of a processor's work, measured
+        //  (tests/benchmark/wallWeight): a wall particle's pairs are summed
+        //  by its fluid neighbours, and a dry one has none; its own wall
+        //  model sum and its share of the lists cost 0.04 of a fluid
+        //  particle (dry walls alone), 0.0 to 0.1 among wet ones
         static scalar load(const sphParticles& P, const label i)
         {
-            return P.isFluid(i) ? 1 : 0.5;
+            return P.isFluid(i) ? 1 : 0.05;
         }
 
         //- Debug check after buildHalo: every particle of any processor
@@ -205,7 +208,7 @@ public:
         //  applied at once, or, pending, at the next migrate
         void decompose(const sphParticles& P, const bool pending = false);
 
-        //- Largest load over the mean load (fluid + half the walls)
+        //- Largest load over the mean load (see load())
         scalar imbalance(const sphParticles& P) const;
 
         //- Deal the bins again (pending) if the imbalance exceeds the
