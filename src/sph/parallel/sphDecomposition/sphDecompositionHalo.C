@@ -5,8 +5,9 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Description
-    Migration, ghosts and their refresh of sphDecomposition, through
-    PstreamBuffers (one all-to-all of the sizes, then point-to-point).
+    Migration, ghosts and their refresh of sphDecomposition: migration and
+    ghosts through PstreamBuffers (one all-to-all of the sizes, then point
+    to point), the refresh point to point with the sizes known.
     Every call here is collective; none is inside an OpenMP region (MPI
     runs single-threaded, MPI_THREAD_SINGLE).
 
@@ -374,38 +375,62 @@ void Foam::sphDecomposition::checkHalo(const sphParticles& P) const
 
 void Foam::sphDecomposition::refresh(sphParticles& P) const
 {
+    // Point to point with the sizes known (the send lists and the counts
+    // received are fixed between rebuilds): no all-to-all of the sizes,
+    // which PstreamBuffers would do twice a step. x, U, rho: 7 scalars each
+    constexpr label width = 7;
     const label me = Pstream::myProcNo();
-    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
-    forAll(sendIndex_, proci)
-    {
-        const labelList& idx = sendIndex_[proci];
-        if (idx.size())
-        {
-            UOPstream os(proci, pBufs);
-            os  << List<point>(UIndirectList<point>(P.x, idx))
-                << List<vector>(UIndirectList<vector>(P.U, idx))
-                << List<scalar>(UIndirectList<scalar>(P.rho, idx));
-        }
-    }
-    pBufs.finishedSends();
-
-    label start = P.nOwned();
-    for (label proci = 0; proci < Pstream::nProcs(); ++proci)
+    const label nProcs = Pstream::nProcs();
+    List<scalarList> recv(nProcs), send(nProcs);
+    const label request0 = UPstream::nRequests();
+    for (label proci = 0; proci < nProcs; ++proci)
     {
         if (proci != me && nRecv_[proci] > 0)
         {
-            UIPstream is(proci, pBufs);
-            const List<point> x(is);
-            const List<vector> U(is);
-            const List<scalar> rho(is);
-            forAll(x, k)
-            {
-                P.x[start + k] = x[k];
-                P.U[start + k] = U[k];
-                P.rho[start + k] = rho[k];
-            }
-            start += nRecv_[proci];
+            recv[proci].setSize(width*nRecv_[proci]);
+            UIPstream::read
+            (
+                Pstream::commsTypes::nonBlocking, proci,
+                reinterpret_cast<char*>(recv[proci].begin()),
+                recv[proci].byteSize()
+            );
         }
+    }
+    forAll(sendIndex_, proci)
+    {
+        const labelList& idx = sendIndex_[proci];
+        if (idx.empty()) continue;
+        scalarList& buf = send[proci];
+        buf.setSize(width*idx.size());
+        forAll(idx, k)
+        {
+            scalar* b = buf.begin() + width*k;
+            const point& x = P.x[idx[k]];
+            const vector& U = P.U[idx[k]];
+            b[0] = x.x(); b[1] = x.y(); b[2] = x.z();
+            b[3] = U.x(); b[4] = U.y(); b[5] = U.z();
+            b[6] = P.rho[idx[k]];
+        }
+        UOPstream::write
+        (
+            Pstream::commsTypes::nonBlocking, proci,
+            reinterpret_cast<const char*>(buf.cbegin()), buf.byteSize()
+        );
+    }
+    UPstream::waitRequests(request0);
+
+    label start = P.nOwned();
+    for (label proci = 0; proci < nProcs; ++proci)
+    {
+        const scalarList& buf = recv[proci];
+        for (label k = 0; k < buf.size()/width; ++k)
+        {
+            const scalar* b = buf.cbegin() + width*k;
+            P.x[start + k] = point(b[0], b[1], b[2]);
+            P.U[start + k] = vector(b[3], b[4], b[5]);
+            P.rho[start + k] = b[6];
+        }
+        start += buf.size()/width;
     }
 }
 
