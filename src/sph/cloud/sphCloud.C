@@ -270,11 +270,8 @@ void Foam::sphCloud::rebuild()
         timed(computeTime_, [&]{ neighbours_->build(particles_); });
     }
     // What this processor owns until the next migration
-    ownedKinds_ = labelPair(0, 0);
-    for (label i = 0; i < particles_.nOwned(); ++i)
-    {
-        ++(particles_.isFluid(i) ? ownedKinds_.first() : ownedKinds_.second());
-    }
+    const label nFluid = particles_.count(sphParticles::FLUID);
+    ownedKinds_ = labelPair(nFluid, particles_.nOwned() - nFluid);
 }
 
 

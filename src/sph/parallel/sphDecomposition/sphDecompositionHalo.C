@@ -104,6 +104,30 @@ namespace
         }
     };
 
+    //- Append the particles each other processor sent (in processor
+    //  order) to P, and to R; the number from each
+    labelList appendReceived
+    (
+        PstreamBuffers& pBufs,
+        const labelList& recvSizes,
+        sphParticles& P,
+        sphRates& R
+    )
+    {
+        labelList n(Pstream::nProcs(), 0);
+        for (label proci = 0; proci < Pstream::nProcs(); ++proci)
+        {
+            if (proci != Pstream::myProcNo() && recvSizes[proci] > 0)
+            {
+                UIPstream is(proci, pBufs);
+                const particlePack pack(is);
+                pack.appendTo(P, R);
+                n[proci] = pack.x.size();
+            }
+        }
+        return n;
+    }
+
     //- The bins within reach of bin b in every direction (clamped)
     template<class Func>
     void forEachBinNear
@@ -264,25 +288,14 @@ void Foam::sphDecomposition::migrate
         sphParticles::permute(R.xsph, keep);
     }
     R.setSize(nKeep);
-    label arrived = 0;
-    for (label proci = 0; proci < Pstream::nProcs(); ++proci)
-    {
-        if (proci != me && recvSizes[proci] > 0)
-        {
-            UIPstream is(proci, pBufs);
-            const particlePack pack(is);
-            pack.appendTo(P, R);
-            arrived += pack.x.size();
-        }
-    }
     P.nGhosts = 0;
+    const label arrived = sum(appendReceived(pBufs, recvSizes, P, R));
     nMigrated_ += returnReduce(arrived, sumOp<label>());
 }
 
 
 void Foam::sphDecomposition::buildHalo(sphParticles& P, sphRates& R)
 {
-    const label me = Pstream::myProcNo();
     const label n = P.size();
     List<DynamicList<label>> send(Pstream::nProcs());
     for (label i = 0; i < n; ++i)
@@ -306,20 +319,8 @@ void Foam::sphDecomposition::buildHalo(sphParticles& P, sphRates& R)
     labelList recvSizes;
     pBufs.finishedSends(recvSizes);
 
-    nRecv_ = 0;
-    label nGhosts = 0;
-    for (label proci = 0; proci < Pstream::nProcs(); ++proci)
-    {
-        if (proci != me && recvSizes[proci] > 0)
-        {
-            UIPstream is(proci, pBufs);
-            const particlePack pack(is);
-            pack.appendTo(P, R);
-            nRecv_[proci] = pack.x.size();
-            nGhosts += nRecv_[proci];
-        }
-    }
-    P.nGhosts = nGhosts;
+    nRecv_ = appendReceived(pBufs, recvSizes, P, R);
+    P.nGhosts = sum(nRecv_);
     if (debug)
     {
         checkHalo(P);
