@@ -128,6 +128,14 @@ def cloud_positions(time_dir, cloud='sphCloud'):
     return dict(zip(ids, cloud_values(time_dir, 'positions', cloud)))
 
 
+def position_differences(pa, pb):
+    """Per particle of two clouds {origId: position}, the largest component
+    difference; None if the clouds hold other particles (or none)"""
+    if set(pa) != set(pb) or not pa:
+        return None
+    return [max(abs(x - y) for x, y in zip(pa[k], pb[k])) for k in pa]
+
+
 # The solver's VTK series -----------------------------------------------------
 
 def read_pvd(pvd):

@@ -11,6 +11,8 @@ Exits 1 when |H/H_theory - 1| > tol (default 0.10).
 import math
 import sys
 
+from sphfoam.csvio import read_sampled
+
 def wavenumber(omega, h, g=9.81):
     k = omega**2/g
     for _ in range(100):
@@ -23,13 +25,7 @@ def main(argv):
     csv, h, T, S, t0, t1 = argv[1], *map(float, argv[2:7])
     col = int(argv[7]) if len(argv) > 7 else 1
     tol = float(argv[8]) if len(argv) > 8 else 0.10
-    eta = []
-    for line in open(csv):
-        if line.startswith('#') or line.startswith('t'):
-            continue
-        v = [float(x) for x in line.split(',')]
-        if t0 <= v[0] <= t1:
-            eta.append(v[col])
+    eta = [v[col] for v in read_sampled(csv)[2] if t0 <= v[0] <= t1]
     if len(eta) < 10:
         print('too few samples in [%g, %g]' % (t0, t1))
         return 1

@@ -13,8 +13,9 @@ deviation |rho/rho0 - 1| above maxDensity at any step, or (with
 densityLimit at any step: a few particles at an impact, not the bulk.
 """
 import argparse
-import csv
 import sys
+
+from sphfoam.csvio import read_dicts
 
 ap = argparse.ArgumentParser()
 ap.add_argument("file")
@@ -23,8 +24,7 @@ ap.add_argument("--massTol", type=float, default=1e-12)
 ap.add_argument("--maxOverLimit", type=float, default=None)
 args = ap.parse_args()
 
-with open(args.file) as f:
-    rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+rows = [{k: float(v) for k, v in r.items()} for r in read_dicts(args.file)]
 if not rows:
     sys.exit(f"{args.file}: no rows")
 

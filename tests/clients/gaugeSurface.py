@@ -16,11 +16,10 @@ and damBreak.csv's kernel-sum column height at the left wall likewise.
     gaugeSurface.py waveGauges.csv damBreak.csv dx a [tol]
 """
 import math
-import os
 import re
 import sys
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from stillTank import read  # the function objects' CSV: header, names, rows
+
+from sphfoam.csvio import read_sampled as read  # header, names, rows
 
 XC, YC, R = 0.4, -1.6, 2.0
 

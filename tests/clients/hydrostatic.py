@@ -12,17 +12,12 @@ within tol (default 0.03) of rho0 g d (rho0 1000, g 9.81); the first force colum
 import re
 import sys
 
+from sphfoam.csvio import read_sampled
+
 def series(csv, t0, t1):
-    rows, header = [], []
-    for line in open(csv):
-        if line.startswith('#'):
-            header.append(line)
-            continue
-        if line.startswith('t'):
-            continue
-        v = [float(x) for x in line.split(',')]
-        if t0 <= v[0] <= t1:
-            rows.append(v)
+    """The '#' lines and each column's mean over t0 <= t <= t1"""
+    header, _, rows = read_sampled(csv)
+    rows = [v for v in rows if t0 <= v[0] <= t1]
     means = [sum(r[i] for r in rows)/len(rows) for i in range(1, len(rows[0]))]
     return header, means
 

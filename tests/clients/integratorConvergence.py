@@ -10,20 +10,19 @@ and be below TOL (in particle spacings) at the smallest Ca.
 listed from large to small, each half the one before.)"""
 import math
 import sys
-import os
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from compareClouds import read_cloud, differences
+
+from sphfoam.foamcase import cloud_positions as read_cloud, position_differences
+from sphfoam import series
 
 ref, dx, factor, tol = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
 pref = read_cloud(ref)
 runs = {}
 for arg in sys.argv[5:]:
     scheme, ca, d = arg.split(':', 2)
-    diff = differences(pref, read_cloud(d))
+    diff = position_differences(pref, read_cloud(d))
     if diff is None:
         print('FAIL: %s has other particles than the reference' % d); sys.exit(1)
-    rms = math.sqrt(sum(v*v for v in diff)/len(diff))/dx
-    runs.setdefault(scheme, []).append((float(ca), rms))
+    runs.setdefault(scheme, []).append((float(ca), series.rms(diff)/dx))
 
 ok = True
 for scheme, rows in runs.items():

@@ -26,11 +26,7 @@ import subprocess
 import sys
 import time
 
-
-def latest_time(case):
-    names = [d for d in os.listdir(case)
-             if re.fullmatch(r'[-+0-9.eE]+', d) and os.path.isdir(os.path.join(case, d))]
-    return max(names, key=float) if names else None
+from sphfoam.foamcase import latest_time
 
 
 def start(case, log, fallback):

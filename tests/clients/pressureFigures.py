@@ -9,9 +9,10 @@ Prints each run's figures; fails (exit 1) on a missing run, a non-finite
 figure (but for the optional ones: a warning) or a figure outside its
 bounds."""
 import argparse
-import csv
 import math
 import sys
+
+from sphfoam.csvio import read_dicts
 
 FIGURES = ('touch', 'impact', 'peak', 'peakAvg', 'plateau', 'noise', 'rmsH1', 'rmsH2',
            'rmsH1Surge', 'rmsH2Surge',
@@ -24,8 +25,7 @@ ap.add_argument('--bound', action='append', default=[])
 ap.add_argument('--optional', action='append', default=[])
 args = ap.parse_args()
 
-with open(args.file) as f:
-    rows = {r['label']: r for r in csv.DictReader(l for l in f if not l.startswith('#'))}
+rows = {r['label']: r for r in read_dicts(args.file)}
 bad = []
 for run in args.runs:
     if run not in rows:

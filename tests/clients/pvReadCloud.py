@@ -10,11 +10,11 @@ import re
 import sys
 from paraview.simple import OpenFOAMReader, PVDReader
 from paraview import servermanager
+from sphfoam.foamcase import logged_particle_count
 
 case = sys.argv[1]
 decomposed = '--decomposed' in sys.argv[2:]
-log = open(os.path.join(case, 'log.sphFoam')).read()
-expected = int(re.search(r'sphCloud: (\d+) particles \(', log).group(1))
+expected = logged_particle_count(case)
 fields = ['U', 'rho', 'p', 'kind', 'origId']
 ok = True
 

@@ -6,35 +6,11 @@ double); per kind counts, unique ids and the largest differences printed.
 
 TOL (default 0: bitwise) bounds the largest difference of position (m),
 velocity (m/s), density (kg/m^3) and pressure (Pa) alike."""
-import re
 import sys
 
+from sphfoam.foamcase import cloud_values as values
+
 FIELDS = ['positions', 'U', 'rho', 'p', 'mass', 'kind', 'patch']
-
-
-def body(path):
-    with open(path, 'rb') as f:
-        raw = f.read()
-    text = raw.decode('latin-1')
-    if re.search(r'format\s+binary', text[:2000]):
-        sys.exit(path + ': binary; write the clouds in ascii (writeFormat ascii, writePrecision 17)')
-    text = text[text.index('}', text.index('FoamFile')) + 1:]
-    return re.sub(r'//.*', '', text)
-
-
-def values(d, name):
-    t = body(d + '/lagrangian/sphCloud/' + name)
-    uniform = re.search(r'(\d+)\s*\{([^}]*)\}', t)
-    if uniform and '(' not in t.split('{', 1)[0]:
-        # n{value}: a uniform list
-        n, v = int(uniform.group(1)), uniform.group(2).strip()
-        return [tuple(map(float, v.strip('()').split())) if '(' in v else float(v)] * n
-    t = t.split('(', 1)[1].rsplit(')', 1)[0]
-    if name == 'positions':
-        return [tuple(map(float, m)) for m in re.findall(r'\(([^ ()]+) ([^ ()]+) ([^ ()]+)\)', t)]
-    if name == 'U':
-        return [tuple(map(float, m)) for m in re.findall(r'\(([^ ()]+) ([^ ()]+) ([^ ()]+)\)', t)]
-    return [float(v) for v in t.split()]
 
 
 def cloud(d):

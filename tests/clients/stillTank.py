@@ -9,7 +9,7 @@ For each probe (depth from its position in the csv header: d - y):
   mean error   time mean of p against rho0 g depth, relative (<= meanTol,
                default 0.01);
   noise        standard deviation of p about its 10 ms centred moving
-               average, in rho0 g d (<= noiseTol, default 0.01);
+               average (of the samples), in rho0 g d (<= noiseTol, default 0.01);
 and the largest fluid speed of cloudStatistics' rows in the window, in
 sqrt(g d) (<= speedTol, default 0.01). Prints a table; exits 1 on a
 figure out of bounds.
@@ -18,30 +18,10 @@ import math
 import re
 import sys
 
+from sphfoam.csvio import read_sampled as read
+from sphfoam.series import sample_average
+
 RHO0, G = 1000.0, 9.81
-
-
-def read(csv):
-    header, names, rows = [], None, []
-    for line in open(csv):
-        if line.startswith('#'):
-            header.append(line)
-        elif names is None:
-            names = line.strip().split(',')
-        else:
-            rows.append([float(x) for x in line.split(',')])
-    return header, names, rows
-
-
-def moving_average(t, y, window):
-    out, j0, j1, s = [], 0, 0, 0.0
-    for i in range(len(t)):
-        while j1 < len(t) and t[j1] <= t[i] + window/2:
-            s += y[j1]; j1 += 1
-        while t[j0] < t[i] - window/2:
-            s -= y[j0]; j0 += 1
-        out.append(s/(j1 - j0))
-    return out
 
 
 def main(argv):
@@ -57,7 +37,7 @@ def main(argv):
     print('probe  depth(m)  mean(Pa)  rho0 g depth  mean error  noise/(rho g d)')
     for k, y in enumerate(ys):
         p = [r[1 + k] for r in rows]
-        avg = moving_average(t, p, 0.01)
+        avg = sample_average(t, p, 0.01)
         sel = [i for i in range(len(t)) if t0 <= t[i] <= t1]
         depth = d - y
         mean = sum(p[i] for i in sel)/len(sel)

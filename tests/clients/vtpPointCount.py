@@ -6,9 +6,10 @@ import os
 import re
 import sys
 
+from sphfoam.foamcase import logged_particle_count
+
 case = sys.argv[1]
-log = open(os.path.join(case, 'log.sphFoam')).read()
-expected = int(re.search(r'sphCloud: (\d+) particles \(', log).group(1))
+expected = logged_particle_count(case)
 files = sorted(glob.glob(os.path.join(case, 'VTK', 'lagrangian', 'sphCloud', '*.vtp')))
 if not files:
     print('FAIL: foamToVTK wrote no cloud file'); sys.exit(1)

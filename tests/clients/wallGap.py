@@ -15,8 +15,8 @@ leaked. Bins are used only up to xmax along the floor and ymax up the wall
 """
 import sys
 import statistics
-import vtk
-from vtk.util.numpy_support import vtk_to_numpy
+
+from sphfoam.foamcase import read_vtp
 
 
 def main(argv):
@@ -29,12 +29,8 @@ def main(argv):
     path, dx = args[0], float(args[1])
     floor, wall, xmax, ymax = (list(map(float, args[2:6])) + [0, 0, 1e30, 1e30])[:4] \
         if len(args) > 2 else (0.0, 0.0, 1e30, 1e30)
-    r = vtk.vtkXMLPolyDataReader()
-    r.SetFileName(path)
-    r.Update()
-    out = r.GetOutput()
-    x = vtk_to_numpy(out.GetPoints().GetData())
-    kind = vtk_to_numpy(out.GetPointData().GetArray('kind'))
+    x, arrays = read_vtp(path)
+    kind = arrays['kind']
     fluid = [p for p, k in zip(x, kind) if k == 0]
     gaps = {}
     for name, along, across, plane, limit in (
