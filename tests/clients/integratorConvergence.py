@@ -8,7 +8,6 @@ and be below TOL (in particle spacings) at the smallest Ca.
 
 (DIR are time directories with ascii clouds; CA values of one scheme are
 listed from large to small, each half the one before.)"""
-import math
 import sys
 
 from sphfoam.foamcase import cloud_positions as read_cloud, position_differences

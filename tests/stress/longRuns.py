@@ -20,20 +20,11 @@ import os
 import re
 import sys
 
+from sphfoam.csvio import read_dicts as rows
+from sphfoam.foamcase import function_object_file
+from sphfoam.series import largest_rise
+
 G = 9.81
-
-
-def rows(path):
-    with open(path) as f:
-        return list(csv.DictReader(l for l in f if not l.startswith('#')))
-
-
-def first(pattern, case):
-    for root, _, files in os.walk(os.path.join(case, 'postProcessing')):
-        for f in files:
-            if re.fullmatch(pattern, f):
-                return os.path.join(root, f)
-    return None
 
 
 def main(argv):
@@ -46,15 +37,12 @@ def main(argv):
         depth = float(parts[1]) if len(parts) > 1 else 1.0
         period = float(parts[2]) if len(parts) > 2 else 0.0
         log = open(os.path.join(case, 'log.sphFoam')).read()
-        S = rows(first(r'cloudStatistics\.csv', case))
+        S = rows(function_object_file(case, r'cloudStatistics\.csv'))
         t = [float(r['t']) for r in S]
         late = [r for r in S if float(r['t']) >= 0.8*t[-1]]
         E = [float(r['energy']) for r in S]
         fail = re.search(r'SPH run diverged at time (\S+) \(step \d+[^)]*\): (.*)', log)
-        low, rise = E[0], 0.0
-        for e in E:
-            low = min(low, e)
-            rise = max(rise, e - low)
+        rise = largest_rise(E)
         # The scale: the fluid's initial potential energy above y = 0 (the
         # floor): M g d/2 for a tank of depth d at rest
         PE0 = float(S[0]['potential'])
@@ -73,7 +61,7 @@ def main(argv):
             energy_rise_PE0=rise/PE0,
             wall_elevation_per_period='')
         if period > 0:
-            g = rows(first(r'waveGauges\.csv', case))
+            g = rows(function_object_file(case, r'waveGauges\.csv'))
             key = [k for k in g[0] if k != 't'][0]
             eta0 = float(g[0][key])
             peaks = []

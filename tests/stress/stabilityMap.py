@@ -22,16 +22,15 @@ bounds every stable cell's energy rise.
 """
 import argparse
 import csv
-import importlib.machinery
 import math
 import os
 import re
 import sys
 
-here = os.path.dirname(os.path.realpath(__file__))
-compare = importlib.machinery.SourceFileLoader(
-    'sphDamBreakCompare', os.path.join(here, '..', '..', 'bin', 'sphDamBreakCompare')).load_module()
-validation = os.path.join(here, '..', '..', 'data', 'validation')
+from sphfoam import experiments
+from sphfoam.csvio import read_columns, read_dicts as read_rows
+from sphfoam.series import largest_rise
+from sphfoam.validation import damBreak
 
 SWEEP_ORDER = ['acousticCoeff', 'c0', 'xsph', 'hdx', 'N']
 SWEEP_LABEL = {'acousticCoeff': 'acoustic Ca', 'c0': 'c0 / sqrt(gH)', 'xsph': 'XSPH epsilon',
@@ -40,11 +39,6 @@ SWEEP_LABEL = {'acousticCoeff': 'acoustic Ca', 'c0': 'c0 / sqrt(gH)', 'xsph': 'X
 # (run's isBase skips these values; the two lists change together)
 BASE = {'acousticCoeff': {'*': '0.25'}, 'c0': {'paper': '14.1', '*': '10'},
         'xsph': {'*': '0.03'}, 'hdx': {'*': '1.3'}}
-
-
-def read_rows(path):
-    with open(path) as f:
-        return list(csv.DictReader(l for l in f if not l.startswith('#')))
 
 
 def cell(path):
@@ -76,10 +70,7 @@ def cell(path):
         E = [float(x['energy']) for x in rows]
         PE = [float(x['potential']) for x in rows]
         drop = PE[0] - min(PE)
-        rise, low = 0.0, E[0]
-        for e in E:
-            low = min(low, e)
-            rise = max(rise, e - low)
+        rise = largest_rise(E)
         r['energy_rise'] = rise/drop if drop > 0 else math.nan
         r['dissipated'] = (E[0] - E[-1])/drop if drop > 0 else math.nan
         r['energy'] = [(float(x['t']), (e - E[0])/drop if drop > 0 else math.nan)
@@ -90,12 +81,10 @@ def cell(path):
     r['front_rms'] = r['height_rms'] = ''
     gauges = os.path.join(path, 'postProcessing', 'damBreak', '0', 'damBreak.csv')
     if os.path.exists(gauges):
-        d = compare.read_csv(gauges)
+        d = read_columns(gauges)
         if d['T'] and d['T'][-1] >= 3:
-            mmZ = compare.read_csv(os.path.join(validation, 'martin_moyce_1952_n2_front_table_ocellaris.csv'))
-            mmH = compare.read_csv(os.path.join(validation, 'martin_moyce_1952_n2_height_table_ocellaris.csv'))
-            r['front_rms'] = compare.rms(d['T'], d['Z_a'], mmZ['T'], mmZ['Z_over_a'], 3)
-            r['height_rms'] = compare.rms(d['T'], d['H_2a'], mmH['T_derived'], mmH['H_over_2a'], 3)
+            mmZ, mmH = damBreak.martin_moyce(experiments.project_validation_dir())
+            r['front_rms'], r['height_rms'] = damBreak.deviations(d, mmZ, mmH, 3)
     return r
 
 

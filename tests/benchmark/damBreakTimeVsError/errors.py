@@ -11,25 +11,17 @@ time)."""
 
 import argparse
 import csv
-import importlib.machinery
-import importlib.util
 import math
-import os
 import sys
 
-here = os.path.dirname(os.path.realpath(__file__))
-path = os.path.join(here, '..', '..', '..', 'bin', 'sphDamBreakCompare')
-loader = importlib.machinery.SourceFileLoader('sphDamBreakCompare', path)
-spec = importlib.util.spec_from_loader('sphDamBreakCompare', loader)
-cmp = importlib.util.module_from_spec(spec)
-loader.exec_module(cmp)
+from sphfoam.csvio import read_columns
+from sphfoam.series import rms_deviation
+from sphfoam.validation import damBreak
 
 
 def deviation(run, ref, key, tmax):
     """RMS of run - ref at the reference's times T <= tmax (run interpolated)."""
-    d = [cmp.interp(T, run['T'], run[key]) - y for T, y in zip(ref['T'], ref[key])
-         if T <= tmax and cmp.interp(T, run['T'], run[key]) is not None]
-    return math.sqrt(sum(v*v for v in d)/len(d)) if d else float('nan')
+    return rms_deviation(run['T'], run[key], ref['T'], ref[key], tmax)
 
 
 def main():
@@ -40,18 +32,14 @@ def main():
     ap.add_argument('--tmax', type=float, default=3.0)
     args = ap.parse_args()
 
-    v = args.validation
-    mmZ = cmp.read_csv(os.path.join(v, 'martin_moyce_1952_n2_front_table_ocellaris.csv'))
-    mmH = cmp.read_csv(os.path.join(v, 'martin_moyce_1952_n2_height_table_ocellaris.csv'))
+    mmZ, mmH = damBreak.martin_moyce(args.validation)
 
     rows = list(csv.DictReader(open(args.runs)))
     for r in rows:
-        r['data'] = cmp.read_csv(r['csv'])
+        r['data'] = read_columns(r['csv'])
         r['wall'] = float(r['wall_s_median'])
         r['n'] = int(r['resolution'].replace('a/', '').split('x')[0])
-        d = r['data']
-        r['rms_front'] = cmp.rms(d['T'], d['Z_a'], mmZ['T'], mmZ['Z_over_a'], args.tmax)
-        r['rms_height'] = cmp.rms(d['T'], d['H_2a'], mmH['T_derived'], mmH['H_over_2a'], args.tmax)
+        r['rms_front'], r['rms_height'] = damBreak.deviations(r['data'], mmZ, mmH, args.tmax)
 
     # Finest interFoam run, most cores: the self-consistency reference
     inter = [r for r in rows if r['solver'] == 'interFoam']
