@@ -3,7 +3,6 @@
 forces of a run, from constant/sphProperties and postProcessing/.
 
     plots.py      writes motion.png, gauges.png, forces.png"""
-import glob
 import math
 import re
 
@@ -11,31 +10,11 @@ import matplotlib
 matplotlib.use('Agg')
 import matplotlib.pyplot as plt
 
+from sphfoam.foamcase import function_object_columns as csv  # restarts joined
+
 
 def entry(text, key):
     return float(re.search(r'^%s\s+([^;]+);' % key, text, re.M).group(1))
-
-
-def csv(name):
-    """Columns of postProcessing/<name>/<start>/*.csv, restarts joined"""
-    paths = sorted(glob.glob('postProcessing/%s/*/*.csv' % name),
-                   key=lambda p: float(p.split('/')[-2]))
-    head, comments, rows = None, [], []
-    for path in paths:
-        first = True
-        for line in open(path):
-            if line.startswith('#'):
-                if path == paths[0]:
-                    comments.append(line)
-            elif first:
-                head, first = line.strip().split(','), False
-            else:
-                v = [float(x) for x in line.split(',')]
-                while rows and rows[-1][0] >= v[0]:
-                    rows.pop()
-                rows.append(v)
-    cols = {h: [r[i] for r in rows] for i, h in enumerate(head)}
-    return cols, comments
 
 
 props = open('constant/sphProperties').read()
