@@ -11,5 +11,5 @@ comparisons behind bin/sphDamBreakCompare and bin/sphPressureCompare.
     validation   the dam-break and MARIN wall-pressure comparisons
     pictures     cloud snapshots and free-surface panels
 
-Put on PYTHONPATH by etc/bashrc; its tests: python3 -m pytest -q python/tests
+Put on PYTHONPATH by etc/bashrc; its tests: /usr/bin/python3 -m pytest -q python/tests
 """
