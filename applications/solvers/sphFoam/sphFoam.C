@@ -50,41 +50,7 @@ Usage
 #include "fvCFD.H"
 #include "sphCloud.H"
 #include "sphCloudFiles.H"
-#include "sphDecomposition.H"
 #include "clockTime.H"
-
-// The balance as measured: each processor's particle work (no waits in
-// it) and what it owned, the busiest against the mean; every processor
-// listed up to 16 of them
-void printBalance(const Foam::sphCloud& cloud)
-{
-    using namespace Foam;
-    List<scalar> work(Pstream::nProcs());
-    List<Pair<scalar>> owned(Pstream::nProcs());
-    work[Pstream::myProcNo()] = cloud.computeTime();
-    owned[Pstream::myProcNo()] = cloud.meanOwned();
-    Pstream::gatherList(work);
-    Pstream::gatherList(owned);
-    if (!Pstream::master())
-    {
-        return;
-    }
-    Info<< "Particle work (lists, wall model, pair loops): busiest processor "
-        << max(work) << " s, mean " << average(work) << " s ("
-        << max(work)/max(average(work), VSMALL) << " x the mean)" << nl;
-    if (Pstream::nProcs() <= 16)
-    {
-        forAll(work, proci)
-        {
-            Info<< "    processor" << proci << ": " << work[proci] << " s, "
-                << owned[proci].first() << " fluid and "
-                << owned[proci].second() << " wall particles owned (mean)"
-                << nl;
-        }
-    }
-    Info<< endl;
-}
-
 
 int main(int argc, char *argv[])
 {
@@ -152,14 +118,14 @@ int main(int argc, char *argv[])
         cloud.evolve();
 
         const bool writing = runTime.writeTime();
-        if (writing || cloud.nSteps() % reportInterval == 1)
+        if (writing || cloud.counters().nSteps() % reportInterval == 1)
         {
             const scalar wall = wallClock.elapsedTime();
             const scalar done = runTime.value() - startTime;
             const scalar left = runTime.endTime().value() - runTime.value();
             Info<< "Time = " << runTime.timeName()
                 << "  deltaT = " << runTime.deltaTValue()
-                << "  step " << cloud.nSteps() << "  ";
+                << "  step " << cloud.counters().nSteps() << "  ";
             cloud.report(Info);
             Info<< "  wall " << wall << " s  ETA "
                 << (done > 0 ? wall*left/done : 0) << " s" << endl;
@@ -168,35 +134,11 @@ int main(int argc, char *argv[])
         runTime.write();
     }
 
-    const scalar loopTime = wallClock.elapsedTime();
-    // A particle-step is one force evaluation of one particle: an
-    // integrator that evaluates twice per time step counts two
-    const scalar np = cloud.nParticlesGlobal();
-    Info<< nl << "End: " << cloud.nSteps() << " steps, "
-        << runTime.elapsedCpuTime() << " s CPU, time loop " << loopTime
-        << " s wall, " << cloud.nEvaluations() << " force evaluations, "
-        << cloud.nNeighbourBuilds() << " neighbour-list builds, "
-        << scalar(cloud.nEvaluations())*np/max(loopTime, VSMALL)
-        << " particle-steps/s, "
-        << scalar(cloud.nSteps())*np/max(loopTime, VSMALL)
-        << " particle-time-steps/s, " << cloud.nAdvectionSteps()
-        << " advection steps" << nl << endl;
-    if (cloud.decomposition())
-    {
-        Info<< "Parallel: " << Pstream::nProcs() << " processors, "
-            << cloud.decomposition()->nBalances() << " deals of the bins, "
-            << cloud.decomposition()->nMigrated() << " particle migrations, "
-            << returnReduce(cloud.particles().nGhosts, sumOp<label>())
-            << " ghosts held (all processors) for "
-            << cloud.nParticlesGlobal() << " particles" << endl;
-        printBalance(cloud);
-    }
-    else
-    {
-        Info<< "Particle work (lists, wall model, pair loops): "
-            << cloud.computeTime() << " s of the time loop's " << loopTime
-            << " s" << nl << endl;
-    }
+    // The End line, and each processor's particle work (sphRunCounters)
+    cloud.counters().writeSummary
+    (
+        cloud, runTime.elapsedCpuTime(), wallClock.elapsedTime()
+    );
 
     return 0;
 }

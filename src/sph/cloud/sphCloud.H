@@ -8,9 +8,27 @@ Class
     Foam::sphCloud
 
 Description
-    A cloud of SPH particles on a background mesh: the particles (structure
-    of arrays), the neighbour search, and the run-time selected models, all
-    configured from constant/sphProperties.
+    A cloud of SPH particles on a background mesh, configured from
+    constant/sphProperties: the particles (structure of arrays) and their
+    rates, the run-time selected models, the gravity felt, the step index,
+    and the order of a step. What the step needs besides is delegated, as
+    OpenFOAM's KinematicCloud delegates to cloudSolution, its injection
+    models and cloud function objects:
+
+    - sphInitialState: the start time's state, read or generated;
+    - sphNeighbourhood: the neighbour search and lists, the sort schedule
+      and, in parallel, the decomposition (ownership, ghosts, balance);
+    - sphTimeStepControl: the stability limits and the acoustic sub-steps;
+    - sphDivergenceCheck: the divergence stop and its diagnosis;
+    - sphRunCounters: the counters, timers and end-of-run summary.
+
+    A step (evolve): runTime's step is one integrator step (acousticStep),
+    or with dual-criteria time stepping the advection step, filled with
+    acoustic sub-steps. Each acoustic step keeps or rebuilds the lists at
+    its start, evaluates the rates (evaluate: the equation of state, the
+    wall model, the pair loop) at each integrator stage, moves the walls,
+    refreshes the ghosts, re-initialises the density when due and checks
+    the state.
 
     On construction it reads the cloud of the start time
     (<time>/lagrangian/<name>/) or, in a case that has never written one,
@@ -45,27 +63,12 @@ Usage
         timeStep         { advectionCoeff 0.25; }   // dual-criteria stepping
     \endverbatim
 
-    The divergence stop (checkState), after every step and on the state
-    read or generated at the start time, stops the run with a diagnosis
-    (the particle, the quantity, the likely cause) when a fluid particle
-    has a non-finite position, velocity or density, has left the mesh
-    through a wall (outside its bounding box, or behind a wall patch's
-    plane within the patch's bounding box: a slope),
-    moves faster than maxMach c0, or has |rho/rho0 - 1| above
-    maxDensityVariation. The last written time is kept and sphFoam exits
-    with a non-zero status.
-
-    Dual-criteria time stepping (Zhang, Rezavand & Hu 2020, as SPHinXsys),
-    on when timeStep/advectionCoeff > 0: runTime's time step is the
-    advection step, advectionCoeff h over the fastest particle speed (or
-    sqrt(h |a|) where that is larger), and the cloud fills it with acoustic
-    sub-steps of the selected integrator, each at the acoustic, force and
-    viscous limit. The particles are sorted by cell (and so their neighbour
-    lists rebuilt) once per advection step; function objects and writes see
-    the advection steps only. The sub-steps re-evaluate the kernels at the
-    particles' positions: SPHinXsys freezes the kernel values and gradients
-    of the advection step instead, at 16 bytes per pair of memory and a
-    configuration error of order of the advection step's displacement.
+    The divergence stop (sphDivergenceCheck) and dual-criteria time
+    stepping (sphTimeStepControl) are described with their classes. The
+    sub-steps re-evaluate the kernels at the particles' positions:
+    SPHinXsys freezes the kernel values and gradients of the advection step
+    instead, at 16 bytes per pair of memory and a configuration error of
+    order of the advection step's displacement.
 
     Where the entries comprise:
     \table
@@ -98,11 +101,9 @@ Usage
 
 SourceFiles
     sphCloud.C
+    sphCloudSettings.C
     sphCloudIO.C
-    sphCloudFiles.C
     sphCloudMemory.C
-    sphCloudCheck.C
-    sphCloudParallel.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -117,7 +118,6 @@ SourceFiles
 #include "sphRates.H"
 #include "sphParameters.H"
 #include "sphKernel.H"
-#include "linkedCellList.H"
 #include "equationOfState.H"
 #include "sphInteraction.H"
 #include "wallBoundary.H"
@@ -126,6 +126,10 @@ SourceFiles
 #include "wallMotion.H"
 #include "frameAcceleration.H"
 #include "sphCloudSurvey.H"
+#include "sphRunCounters.H"
+#include "sphNeighbourhood.H"
+#include "sphDivergenceCheck.H"
+#include "sphTimeStepControl.H"
 
 namespace Foam
 {
@@ -137,100 +141,83 @@ class sphCloud
 :
     public cloud
 {
-    const fvMesh& mesh_;
-    IOdictionary dict_;
-    sphParameters params_;
+    // Configuration
 
-    sphParticles particles_;
-    sphRates rates_;
-    bool ratesCurrent_;
+        const fvMesh& mesh_;
+        IOdictionary dict_;
 
-    autoPtr<sphKernel> kernel_;
-    autoPtr<equationOfState> eos_;
-    autoPtr<wallBoundary> boundary_;
-    autoPtr<densityReinitialisation> densityReinit_;
-    autoPtr<sphInteraction> interaction_;
-    autoPtr<sphTimeIntegration> integrator_;
-    autoPtr<linkedCellList> search_;
-    autoPtr<neighbourList> neighbours_;
-    autoPtr<vtpSeriesWriter> vtp_;
-    autoPtr<wallMotion> motion_;
-    autoPtr<frameAcceleration> frame_;
+        //- dx, h, nDim, g and the wall layers, then (the equation of
+        //  state's) rho0 and c0, and the initial fluid height
+        sphParameters params_;
 
-    //- Ownership, ghosts and balance of a parallel run (null in serial)
-    autoPtr<sphDecomposition> decomp_;
+        autoPtr<sphKernel> kernel_;
 
-    //- The owned particles are sorted by cell at the next rebuild
-    bool reorderDue_;
+    // What the cloud delegates to (each reads its own entries)
 
-    //- Inside an integrator step: no rebuild, the integrator holds copies
-    bool midStep_;
+        sphRunCounters counters_;
+        sphNeighbourhood neighbourhood_;
 
-    //- Largest speed and acceleration of any particle at the last limits
-    //  (all processors): how far the next step can move them
-    scalar uMaxAll_;
-    scalar aMaxAll_;
+        //- Skin of the neighbour lists / h: the lists' and the memory
+        //  guard's (sphCloudMemory.C)
+        const scalar neighbourSkin_;
 
-    //- Gravity felt at the last evaluation: params_.g (constant/g), less
-    //  the frame's acceleration of a shaken tank
-    vector g_;
+        sphDivergenceCheck check_;
+        sphTimeStepControl timeStep_;
 
-    //- Where the fluid may be (the leak check)
-    sphCloudSurvey::domain domain_;
-    label wallLayers_;
-    label reorderInterval_;
-    scalar neighbourSkin_;
-    //- Steps of this run
-    label nSteps_;
-    label nEvaluations_;
-    //- Wall time of this processor's particle work (neighbour lists,
-    //  equation of state, wall model, pair loops: no communication inside,
-    //  so that in parallel the processors' times show the balance), and
-    //  its owned fluid and wall particles summed over the evaluations
-    scalar computeTime_;
-    scalar fluidEvaluations_;
-    scalar wallEvaluations_;
-    labelPair ownedKinds_;
-    label nAdvectionSteps_;
-    //- Steps since the particles were generated (kept across restarts)
-    label stepIndex_;
-    scalar acousticCoeff_;
-    scalar forceCoeff_;
-    scalar viscousCoeff_;
-    scalar advectionCoeff_;
-    label maxAcousticSubSteps_;
-    scalar maxDensityVariation_;
-    scalar maxMach_;
+    // State
 
-    //- For the diagnosis: the last step, the stability limit (acoustic,
-    //  force, viscous) of its start, the largest Mach number of the steps
-    //  so far and the last time written
-    scalar lastDt_;
-    scalar stepLimit_;
-    scalar maxMachRun_;
-    mutable word lastWriteTime_;
+        sphParticles particles_;
+        sphRates rates_;
+
+        //- The rates are those of the particles' current state
+        bool ratesCurrent_;
+
+        //- Gravity felt at the last evaluation: params_.g (constant/g),
+        //  less the frame's acceleration of a shaken tank
+        vector g_;
+
+        //- Steps since the particles were generated (kept across restarts)
+        label stepIndex_;
+
+    // Models
+
+        autoPtr<equationOfState> eos_;
+        autoPtr<wallBoundary> boundary_;
+        autoPtr<densityReinitialisation> densityReinit_;
+        autoPtr<sphInteraction> interaction_;
+        autoPtr<sphTimeIntegration> integrator_;
+        autoPtr<wallMotion> motion_;
+        autoPtr<frameAcceleration> frame_;
+
+    // Output (sphCloudIO.C)
+
+        autoPtr<vtpSeriesWriter> vtp_;
+
+        //- The last time written: the divergence stop keeps it
+        mutable word lastWriteTime_;
+
+    //- Sets the particles, the fluid height and the step index
+    friend class sphInitialState;
 
     // Private Member Functions
 
-        //- Validated resolution entries of sphProperties
-        void readResolution();
+        //- The validated resolution entries of sphProperties (dx, h, nDim,
+        //  wall layers into params_) and the kernel
+        autoPtr<sphKernel> readResolution();
 
-        //- Generate the particles on mesh (the undecomposed one in a
-        //  parallel run), after the memory guard
-        void generate(const fvMesh& mesh);
+        //- constant/g, zero without one
+        vector readGravity() const;
 
-        //- Parallel start: each processor reads its cloud, or the master
-        //  reads the undecomposed case's cloud or generates it, to be
-        //  distributed (sphCloudParallel.C). True for a restart.
-        bool readOrGenerateParallel();
+        //- The wall motion, the frame's gravity and the leak domain; the
+        //  moving walls placed at the start time (restart: as read)
+        void setMotion(const bool restart);
 
-        //- At a step's start (never inside one): migrate, rebalance and
-        //  sort the owned particles as due, ship the ghosts, build the
-        //  neighbour lists
-        void rebuild();
+        //- The wall model, density re-initialisation, pair loop and
+        //  integrator, once the parameters are complete
+        void setModels();
 
-        //- After the owned particles changed: the ghosts copy them
-        void refreshGhosts();
+        //- The log lines of the cloud's size, resolution and processes
+        void writeSettings() const;
 
         //- Fatal when the estimated particles exceed maxParticles or need
         //  more memory than the machine has available (sphCloudMemory.C)
@@ -245,26 +232,11 @@ class sphCloud
 
         //- The time-step limits of the current state (evaluated at time t
         //  first if the rates are not current): first the acoustic, force
-        //  and viscous limit (eq. 10), second the advection limit,
-        //  advectionCoeff h over the fastest speed, within one to
-        //  maxAcousticSubSteps acoustic limits
+        //  and viscous limit (eq. 10), second the advection limit
         Pair<scalar> stepLimits(const scalar t);
 
         //- One integrator step from t0 to t0 + dt, with the divergence check
         void acousticStep(const scalar t0, const scalar dt);
-
-        //- Whether the end of step 'step' schedules a sort by cell
-        bool sortScheduledAfter(const label step) const;
-
-        //- Sort all particle fields by cell (at the next rebuild)
-        void reorder();
-
-        //- Stop with a diagnosis if the state is not finite, has leaked
-        //  or diverged (sphCloudCheck.C); also on the start time's state
-        void checkState() const;
-
-        //- What probably made the run fail, for checkState's message
-        string likelyCause(const word& failure, const sphCloudSurvey& s) const;
 
         //- Read the cloud of the current time; false when the case has
         //  never written one. Fatal when it is incomplete (sphCloudFiles).
@@ -331,39 +303,45 @@ public:
         const vector& gravity() const { return g_; }
 
         //- Where the fluid may be: the leak check's mesh bounds and walls
-        const sphCloudSurvey::domain& domain() const { return domain_; }
+        const sphCloudSurvey::domain& domain() const
+        {
+            return check_.domain();
+        }
 
         //- Prescribed wall motion, null when every wall is fixed
         const wallMotion* motion() const { return motion_.get(); }
-        label nSteps() const { return nSteps_; }
 
-        //- Force evaluations (every particle's rates) since the start
-        label nEvaluations() const { return nEvaluations_; }
+        //- Steps, evaluations, particle work of this run
+        const sphRunCounters& counters() const { return counters_; }
 
-        //- This processor's time in particle work since the start (s)
-        scalar computeTime() const { return computeTime_; }
-
-        //- This processor's owned fluid and wall particles, averaged over
-        //  the evaluations
-        Pair<scalar> meanOwned() const
+        //- The search, the lists and the decomposition
+        const sphNeighbourhood& neighbourhood() const
         {
-            const scalar n = max(nEvaluations_, label(1));
-            return Pair<scalar>(fluidEvaluations_/n, wallEvaluations_/n);
+            return neighbourhood_;
         }
 
-        //- Advection steps (dual-criteria time stepping; else 0)
-        label nAdvectionSteps() const { return nAdvectionSteps_; }
+        //- The time-step coefficients and the last limits
+        const sphTimeStepControl& timeStepControl() const
+        {
+            return timeStep_;
+        }
 
-        //- Neighbour-list builds since the start
-        label nNeighbourBuilds() const { return neighbours_->nBuilds(); }
+        //- The last time written (the start time before any write)
+        const word& lastWriteTime() const { return lastWriteTime_; }
 
         //- The decomposition of a parallel run, null in serial
-        const sphDecomposition* decomposition() const { return decomp_.get(); }
+        const sphDecomposition* decomposition() const
+        {
+            return neighbourhood_.decomposition();
+        }
 
         //- Does this processor evaluate samples at p: always in serial;
         //  in parallel the owner of p's bin, which holds every particle
         //  within the kernel's reach of p
-        bool samplesAt(const point& p) const;
+        bool samplesAt(const point& p) const
+        {
+            return neighbourhood_.owns(p);
+        }
 
         //- Particles of all processors, of all kinds or of kind k
         label nParticlesGlobal() const;

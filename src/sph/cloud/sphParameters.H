@@ -9,8 +9,9 @@ Class
 
 Description
     Case-wide constants the pair-loop models are built from: resolution,
-    dimension, gravity, initial fluid height, and the reference density and
-    sound speed that the equation of state gives. sphCloud fills it once,
+    dimension, gravity, the depth of the wall layers, initial fluid height,
+    and the reference density and sound speed that the equation of state
+    gives. sphCloud fills it once,
     before any model that takes it exists; models take it const and read
     their own coefficients from the dictionary (each keyword once, by its
     owner), so no construction order can change what a model sees.
@@ -39,6 +40,10 @@ struct sphParameters
 
     //- Gravity
     vector g = Zero;
+
+    //- Wall particle layers behind each wall patch (walls/layers; 0
+    //  without walls)
+    label wallLayers = 0;
 
     //- Initial height of the fluid along -g
     scalar fluidHeight = 0;

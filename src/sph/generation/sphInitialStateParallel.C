@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Description
-    The start of a parallel run. Every processor reads its own cloud
+    The start of a parallel run (sphInitialState). Every processor reads its own cloud
     (processorN/<time>/lagrangian/<cloud>), or, where none has one, the
     master reads the undecomposed case's cloud of the start time or
     generates it on the undecomposed mesh: the wall layers are made from
@@ -21,16 +21,17 @@ Description
 
 \*---------------------------------------------------------------------------*/
 
+#include "sphInitialState.H"
 #include "sphCloud.H"
 #include "sphCloudFiles.H"
 #include "Time.H"
 #include "OSspecific.H"
 
-bool Foam::sphCloud::readOrGenerateParallel()
+bool Foam::sphInitialState::readOrGenerateParallel()
 {
-    const word t(time().timeName());
-    const sphCloudFiles files(time().path(), name());
-    const sphCloudFiles serialFiles(time().globalPath(), name());
+    const word t(cloud_.time().timeName());
+    const sphCloudFiles files(cloud_.time().path(), cloud_.name());
+    const sphCloudFiles serialFiles(cloud_.time().globalPath(), cloud_.name());
 
     // decomposePar's cloud (coordinates, no positions: the particles
     // moved onto the mesh) is not read: the undecomposed cloud it came
@@ -45,7 +46,7 @@ bool Foam::sphCloud::readOrGenerateParallel()
     )
     {
         FatalErrorInFunction
-            << "The processor clouds " << name() << " of time " << t
+            << "The processor clouds " << cloud_.name() << " of time " << t
             << " have coordinates but no positions: written by decomposePar,"
             << " which moves every particle onto the mesh (the wall layers"
             << " collapse onto the wall faces), and the undecomposed case"
@@ -62,13 +63,13 @@ bool Foam::sphCloud::readOrGenerateParallel()
     const label nWith = returnReduce(label(!none), sumOp<label>());
     if (nWith == Pstream::nProcs())
     {
-        readParticles(*this);
+        cloud_.readParticles(cloud_);
         return true;
     }
     if (nWith > 0)
     {
         FatalErrorInFunction
-            << "Processor clouds " << name() << " at time " << t << " on "
+            << "Processor clouds " << cloud_.name() << " at time " << t << " on "
             << nWith << " of " << Pstream::nProcs() << " processors: the"
             << " others have none (a decomposition of another run, or"
             << " removed in part)." << nl
@@ -78,7 +79,7 @@ bool Foam::sphCloud::readOrGenerateParallel()
     }
     if (byDecomposePar)
     {
-        Info<< "sphCloud " << name() << ": the processor clouds of " << t
+        Info<< "sphCloud " << cloud_.name() << ": the processor clouds of " << t
             << " were written by decomposePar (particles moved onto the"
             << " mesh): the undecomposed cloud is distributed instead" << endl;
     }
@@ -93,10 +94,10 @@ bool Foam::sphCloud::readOrGenerateParallel()
         {
             Time serialTime
             (
-                Time::controlDictName, time().rootPath(),
-                time().globalCaseName(), "system", "constant", false, false
+                Time::controlDictName, cloud_.time().rootPath(),
+                cloud_.time().globalCaseName(), "system", "constant", false, false
             );
-            serialTime.setTime(time());
+            serialTime.setTime(cloud_.time());
             fvMesh serialMesh
             (
                 IOobject
@@ -108,8 +109,8 @@ bool Foam::sphCloud::readOrGenerateParallel()
             restart = !serialFiles.checkStart(t);
             if (restart)
             {
-                const cloud serialCloud(serialMesh, name());
-                readParticles(serialCloud);
+                const cloud serialCloud(serialMesh, cloud_.name());
+                cloud_.readParticles(serialCloud);
             }
             else
             {
@@ -119,8 +120,8 @@ bool Foam::sphCloud::readOrGenerateParallel()
         Pstream::parRun() = parRun;
     }
     Pstream::scatter(restart);
-    Pstream::scatter(params_.fluidHeight);
-    Pstream::scatter(stepIndex_);
+    Pstream::scatter(cloud_.params_.fluidHeight);
+    Pstream::scatter(cloud_.stepIndex_);
     return restart;
 }
 

@@ -3,30 +3,60 @@
 -------------------------------------------------------------------------------
 License
     GNU General Public License v3 or later, as OpenFOAM.
-
-Description
-    The divergence stop of sphCloud: what failed, on which particle, and
-    what probably caused it.
-
 \*---------------------------------------------------------------------------*/
 
+#include "sphDivergenceCheck.H"
 #include "sphCloud.H"
+#include "sphCheck.H"
 #include "Time.H"
 #include <cmath>
 
-// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::string Foam::sphCloud::likelyCause
+Foam::sphDivergenceCheck::sphDivergenceCheck(const dictionary& dict)
+:
+    maxDensityVariation_
+    (
+        sphCheck::inRange<scalar>(dict, "maxDensityVariation", 1e-3, 10, 0.2)
+    ),
+    maxMach_(sphCheck::inRange<scalar>(dict, "maxMach", 0.1, 10, 1))
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::sphDivergenceCheck::setDomain
 (
+    const fvMesh& mesh,
+    const dictionary& dict,
+    const vector& g
+)
+{
+    domain_ = sphCloudSurvey::domain
+    (
+        mesh.boundaryMesh(),
+        dict.found("walls")
+      ? dict.subDict("walls").get<wordList>("patches") : wordList(),
+        g, dict.getOrDefault<bool>("openTop", true)
+    );
+}
+
+
+Foam::string Foam::sphDivergenceCheck::likelyCause
+(
+    const sphCloud& cloud,
     const word& failure,
     const sphCloudSurvey& s
 ) const
 {
     OStringStream os;
-    const scalar c0 = params_.c0;
-    const scalar mach = max(maxMachRun_, s.maxSpeed/c0);
+    const sphParameters& params = cloud.parameters();
+    const sphTimeStepControl& steps = cloud.timeStepControl();
+    const label nSteps = cloud.counters().nSteps();
+    const scalar c0 = params.c0;
+    const scalar mach = max(steps.maxMachRun(), s.maxSpeed/c0);
 
-    if (nSteps_ == 0)
+    if (nSteps == 0)
     {
         os  << "    - the start time's cloud holds it: a field edited or"
             << " damaged, or fluid placed in a wall (check the fluid regions"
@@ -38,19 +68,21 @@ Foam::string Foam::sphCloud::likelyCause
     // every wall model and formulation, come first: an unstable step blows
     // the speeds up too, and the Mach number says nothing then
     bool stepCause = false;
-    if (stepLimit_ > 0 && lastDt_ > 1.05*stepLimit_)
+    const scalar lastDt = steps.lastDt();
+    const scalar stepLimit = steps.stepLimit();
+    if (stepLimit > 0 && lastDt > 1.05*stepLimit)
     {
-        os  << "    - the time step " << lastDt_ << " s is "
-            << lastDt_/stepLimit_ << " times the stability limit "
-            << stepLimit_ << " s (acoustic, force and viscous, eq. 10):"
+        os  << "    - the time step " << lastDt << " s is "
+            << lastDt/stepLimit << " times the stability limit "
+            << stepLimit << " s (acoustic, force and viscous, eq. 10):"
             << " a fixed deltaT (adjustTimeStep no) or a maxDeltaT in"
             << " controlDict overrides it; set adjustTimeStep yes" << nl;
         stepCause = true;
     }
-    if (acousticCoeff_ > 0.4 || forceCoeff_ > 0.4)
+    if (steps.acousticCoeff() > 0.4 || steps.forceCoeff() > 0.4)
     {
-        os  << "    - timeStep acousticCoeff " << acousticCoeff_
-            << ", forceCoeff " << forceCoeff_ << ": above 0.4, the largest"
+        os  << "    - timeStep acousticCoeff " << steps.acousticCoeff()
+            << ", forceCoeff " << steps.forceCoeff() << ": above 0.4, the largest"
             << " stable on the dam break with every wall model and"
             << " formulation (doc/stability.md)" << nl;
         stepCause = true;
@@ -71,7 +103,7 @@ Foam::string Foam::sphCloud::likelyCause
             << " and weak compressibility needs M below about 0.1: c0 >= 10"
             << " max|U| (TaitCoeffs c0, or a smaller densityVariation)" << nl;
     }
-    if (failure == "leak" && nSteps_ <= 1)
+    if (failure == "leak" && nSteps <= 1)
     {
         os  << "    - it started inside or next to a wall: check the fluid"
             << " regions and the start time's positions" << nl;
@@ -80,10 +112,10 @@ Foam::string Foam::sphCloud::likelyCause
     if (failure == "leak")
     {
         const label support =
-            label(std::ceil(kernel_->radius()/params_.dx - 1e-6));
-        if (wallLayers_ < support)
+            label(std::ceil(cloud.kernel().radius()/params.dx - 1e-6));
+        if (params.wallLayers < support)
         {
-            os  << "    - walls/layers " << wallLayers_ << " is thinner than"
+            os  << "    - walls/layers " << params.wallLayers << " is thinner than"
                 << " the kernel's support (" << support << " layers)" << nl;
             found = true;
         }
@@ -100,13 +132,15 @@ Foam::string Foam::sphCloud::likelyCause
 }
 
 
-void Foam::sphCloud::checkState() const
+void Foam::sphDivergenceCheck::check(const sphCloud& cloud) const
 {
+    const sphParameters& params = cloud.parameters();
+    const sphParticles& P = cloud.particles();
+    const label nSteps = cloud.counters().nSteps();
     sphCloudSurvey s
     (
-        particles_, params_.rho0, maxDensityVariation_, domain_, params_.g
+        P, params.rho0, maxDensityVariation_, domain_, params.g
     );
-    const sphParticles& P = particles_;
     // Of all processors (the survey is of the owned particles)
     reduce(s.maxSpeed, maxOp<scalar>());
     reduce(s.maxDensityDeviation, maxOp<scalar>());
@@ -136,14 +170,14 @@ void Foam::sphCloud::checkState() const
             << domain_.bounds << (domain_.openTop ? ", open above," : "")
             << " or behind one of " << domain_.walls.size()
             << " wall patch(es))"
-            << (nSteps_ == 0 ? ": inside or behind a wall" : ": through a wall");
+            << (nSteps == 0 ? ": inside or behind a wall" : ": through a wall");
     }
-    else if (s.maxSpeed > maxMach_*params_.c0)
+    else if (s.maxSpeed > maxMach_*params.c0)
     {
         failure = "speed limit";
         i = s.fastest;
         what<< "|U| = " << s.maxSpeed << " m/s, Mach "
-            << s.maxSpeed/params_.c0 << " (limit maxMach " << maxMach_
+            << s.maxSpeed/params.c0 << " (limit maxMach " << maxMach_
             << ")";
     }
     else if (s.maxDensityDeviation > maxDensityVariation_)
@@ -151,7 +185,7 @@ void Foam::sphCloud::checkState() const
         failure = "density limit";
         i = s.worst;
         what<< "|rho/rho0 - 1| = " << s.maxDensityDeviation
-            << (P.rho[i] > params_.rho0 ? " (compression)" : " (tension)")
+            << (P.rho[i] > params.rho0 ? " (compression)" : " (tension)")
             << " (limit maxDensityVariation " << maxDensityVariation_
             << "), " << s.nOverLimit << " fluid particle(s) over it";
     }
@@ -168,13 +202,14 @@ void Foam::sphCloud::checkState() const
         minOp<label>()
     );
 
-    const bool atStart = nSteps_ == 0;
+    const bool atStart = nSteps == 0;
     OStringStream msg;
     if (Pstream::myProcNo() == teller)
     {
         msg
         << (atStart ? "Invalid SPH state" : "SPH run diverged") << " at time "
-        << time().timeName() << " (step " << nSteps_ << ", dt " << lastDt_
+        << cloud.time().timeName() << " (step " << nSteps << ", dt "
+        << cloud.timeStepControl().lastDt()
         << "): " << failure << nl
         << "    " << what.str().c_str() << nl
         << "    particle " << P.origId[i] << " ("
@@ -182,10 +217,10 @@ void Foam::sphCloud::checkState() const
         << ") at " << P.x[i] << ": U " << P.U[i] << ", rho " << P.rho[i]
         << ", p " << P.p[i] << nl
         << "    max |rho/rho0 - 1| " << s.maxDensityDeviation
-        << ", max|U| " << s.maxSpeed << " m/s, c0 " << params_.c0
+        << ", max|U| " << s.maxSpeed << " m/s, c0 " << params.c0
         << " m/s" << nl
-        << "  Likely cause:" << nl << likelyCause(failure, s).c_str()
-        << "    The last written time, " << lastWriteTime_ << ", is kept"
+        << "  Likely cause:" << nl << likelyCause(cloud, failure, s).c_str()
+        << "    The last written time, " << cloud.lastWriteTime() << ", is kept"
         << (atStart ? "" : ": restart from it after the change") << ".";
     }
     List<string> told(Pstream::nProcs());
