@@ -67,7 +67,10 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     ),
     kernel_(readResolution()),
     neighbourhood_(mesh, dict_, counters_),
-    neighbourSkin_(sphCheck::inRange<scalar>(dict_, "neighbourSkin", 0, 2, 0.3)),
+    neighbourSkin_
+    (
+        sphCheck::inRange<scalar>(dict_, "neighbourSkin", 0, 2, 0.3)
+    ),
     check_(dict_),
     timeStep_(dict_),
     ratesCurrent_(false),
@@ -75,35 +78,28 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     stepIndex_(0),
     lastWriteTime_(mesh.time().timeName())
 {
-    params_.g = g_;
-
     // The start-time state, in its load-bearing order: the particles give
     // the fluid height, which gives the equation of state (rho0, c0),
     // which gives the masses; the walls move into place before the
-    // hydrostatic start
+    // hydrostatic start; the parameters are complete before the models
     sphInitialState start(*this);
     const bool restart = start.readOrGenerate();
     neighbourhood_.startFrom(restart, stepIndex_, timeStep_.dualCriteria());
     start.setFluidHeight();
-    // The equation of state reads g and the fluid height and gives rho0
-    // and c0: the parameters are complete before any pair-loop model
-    eos_ = equationOfState::New(dict_, params_);
-    params_.rho0 = eos_->rho0();
-    params_.c0 = eos_->c0();
+    setEquationOfState();
     start.scaleToDensity();
-
     setMotion(restart);
     start.hydrostatic(g_, *eos_);
     eos_->pressure(particles_.rho, particles_.p);
-
     setModels();
+
+    // The grid over the particles, the output, the log
     rates_.setSize(particles_.size());
     neighbourhood_.setGrid
     (
         particles_, interaction_->radius(), neighbourSkin_, params_.h
     );
     vtp_.reset(new vtpSeriesWriter(mesh.time(), name()));
-
     writeSettings();
 
     // Owned particles sorted, ghosts shipped (parallel), lists built
@@ -112,7 +108,6 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     // Nothing enters the time loop that would stop it at once: a
     // non-finite field or fluid inside a wall read at a restart
     check_.check(*this);
-
     if (!restart)
     {
         write();
@@ -151,7 +146,10 @@ void Foam::sphCloud::acousticStep(const scalar t0, const scalar dt)
     // at each stage time of the integrator and at the end; the wall model
     // constrains the wall state after each stage; the ghosts copy their
     // owners after each change
-    neighbourhood_.update(particles_, rates_, ratesCurrent_, timeStep_.reach(dt));
+    neighbourhood_.update
+    (
+        particles_, rates_, ratesCurrent_, timeStep_.reach(dt)
+    );
     if (!ratesCurrent_)
     {
         evaluate(t0);

@@ -205,8 +205,11 @@ class sphCloud
         //  wall layers into params_) and the kernel
         autoPtr<sphKernel> readResolution();
 
-        //- constant/g, zero without one
-        vector readGravity() const;
+        //- constant/g (zero without one) into params_.g, returned
+        vector readGravity();
+
+        //- The equation of state, and with it rho0 and c0
+        void setEquationOfState();
 
         //- The wall motion, the frame's gravity and the leak domain; the
         //  moving walls placed at the start time (restart: as read)

@@ -6,8 +6,9 @@ License
 
 Description
     The settings of sphCloud: its name, the resolution and the kernel,
-    gravity, the wall motion and frame, the run-time selected models
-    (KinematicCloud::setModels), and the log line that sums them up.
+    gravity, the equation of state, the wall motion and frame, the
+    run-time selected models (KinematicCloud::setModels), and the log line
+    that sums them up.
 
 \*---------------------------------------------------------------------------*/
 
@@ -84,7 +85,7 @@ Foam::autoPtr<Foam::sphKernel> Foam::sphCloud::readResolution()
 }
 
 
-Foam::vector Foam::sphCloud::readGravity() const
+Foam::vector Foam::sphCloud::readGravity()
 {
     IOobject gIO
     (
@@ -93,21 +94,19 @@ Foam::vector Foam::sphCloud::readGravity() const
     );
     if (gIO.typeHeaderOk<uniformDimensionedVectorField>(true))
     {
-        return uniformDimensionedVectorField(gIO).value();
+        params_.g = uniformDimensionedVectorField(gIO).value();
     }
-    return Zero;
+    return params_.g;
 }
 
 
-void Foam::sphCloud::setModels()
+void Foam::sphCloud::setEquationOfState()
 {
-    const bool haveWalls =
-        nParticlesGlobal(sphParticles::FLUID) < nParticlesGlobal();
-    boundary_ = wallBoundary::New(dict_, mesh_, params_, *kernel_);
-    densityReinit_ = densityReinitialisation::New(dict_, *kernel_, params_.rho0);
-    interaction_ = sphInteraction::New(dict_, params_, kernel_->type(), haveWalls);
-    eos_->checkViscousBound(interaction_->nu(), params_.fluidHeight);
-    integrator_ = sphTimeIntegration::New(dict_);
+    // The equation of state reads g and the fluid height and gives rho0
+    // and c0: the parameters are complete before any pair-loop model
+    eos_ = equationOfState::New(dict_, params_);
+    params_.rho0 = eos_->rho0();
+    params_.c0 = eos_->c0();
 }
 
 
@@ -124,6 +123,20 @@ void Foam::sphCloud::setMotion(const bool restart)
     {
         motion_->initialise(particles_, time().value(), !restart);
     }
+}
+
+
+void Foam::sphCloud::setModels()
+{
+    const bool haveWalls =
+        nParticlesGlobal(sphParticles::FLUID) < nParticlesGlobal();
+    boundary_ = wallBoundary::New(dict_, mesh_, params_, *kernel_);
+    densityReinit_ =
+        densityReinitialisation::New(dict_, *kernel_, params_.rho0);
+    interaction_ =
+        sphInteraction::New(dict_, params_, kernel_->type(), haveWalls);
+    eos_->checkViscousBound(interaction_->nu(), params_.fluidHeight);
+    integrator_ = sphTimeIntegration::New(dict_);
 }
 
 

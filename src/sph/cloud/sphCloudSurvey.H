@@ -9,8 +9,8 @@ Class
 
 Description
     One sweep over the particles that every health check shares: the
-    divergence stop of sphCloud (checkState) and the cloudStatistics
-    function object.
+    divergence stop of sphCloud (sphDivergenceCheck) and the
+    cloudStatistics function object.
 
     - non-finite: any particle whose position, velocity or density is not
       finite (the first one is kept for the diagnosis);

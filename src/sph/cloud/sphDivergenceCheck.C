@@ -82,8 +82,8 @@ Foam::string Foam::sphDivergenceCheck::likelyCause
     if (steps.acousticCoeff() > 0.4 || steps.forceCoeff() > 0.4)
     {
         os  << "    - timeStep acousticCoeff " << steps.acousticCoeff()
-            << ", forceCoeff " << steps.forceCoeff() << ": above 0.4, the largest"
-            << " stable on the dam break with every wall model and"
+            << ", forceCoeff " << steps.forceCoeff() << ": above 0.4, the"
+            << " largest stable on the dam break with every wall model and"
             << " formulation (doc/stability.md)" << nl;
         stepCause = true;
     }
@@ -115,8 +115,9 @@ Foam::string Foam::sphDivergenceCheck::likelyCause
             label(std::ceil(cloud.kernel().radius()/params.dx - 1e-6));
         if (params.wallLayers < support)
         {
-            os  << "    - walls/layers " << params.wallLayers << " is thinner than"
-                << " the kernel's support (" << support << " layers)" << nl;
+            os  << "    - walls/layers " << params.wallLayers
+                << " is thinner than the kernel's support (" << support
+                << " layers)" << nl;
             found = true;
         }
     }
@@ -155,7 +156,11 @@ void Foam::sphDivergenceCheck::check(const sphCloud& cloud) const
         i = s.firstNonFinite;
         what<< s.nNonFinite << " particle(s) with a non-finite";
         const point& x = P.x[i];
-        if (!(std::isfinite(x.x()) && std::isfinite(x.y()) && std::isfinite(x.z())))
+        if
+        (
+            !(std::isfinite(x.x()) && std::isfinite(x.y())
+           && std::isfinite(x.z()))
+        )
         {
             what<< " position";
         }
@@ -192,7 +197,8 @@ void Foam::sphDivergenceCheck::check(const sphCloud& cloud) const
     // Collective: the most severe failure of any processor, told by the
     // lowest processor that has it (FatalError on one processor would
     // abort the others mid-exchange)
-    const wordList order({"density limit", "speed limit", "leak", "non-finite value"});
+    const wordList order
+    ({"density limit", "speed limit", "leak", "non-finite value"});
     const label severity = i < 0 ? -1 : order.find(failure);
     const label worst = returnReduce(severity, maxOp<label>());
     if (worst < 0) return;

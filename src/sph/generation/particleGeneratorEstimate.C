@@ -7,7 +7,7 @@ License
 Description
     How many particles a case will have, from the mesh, the spacing, the
     wall layers and the fluid regions, without building any lattice: the
-    input of the memory guard (sphCloud::generate).
+    input of the memory guard (sphInitialState::generate).
 
     - Fluid, per region: the smaller of the lattice points in the region's
       bounds clipped to the mesh (what the generator visits; exact for a box

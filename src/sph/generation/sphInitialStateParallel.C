@@ -5,12 +5,12 @@ License
     GNU General Public License v3 or later, as OpenFOAM.
 
 Description
-    The start of a parallel run (sphInitialState). Every processor reads its own cloud
-    (processorN/<time>/lagrangian/<cloud>), or, where none has one, the
-    master reads the undecomposed case's cloud of the start time or
-    generates it on the undecomposed mesh: the wall layers are made from
-    whole patches and the hydrostatic start needs whole columns. The
-    sphDecomposition then sends every particle to its owner.
+    The start of a parallel run (sphInitialState). Every processor reads
+    its own cloud (processorN/<time>/lagrangian/<cloud>), or, where none
+    has one, the master reads the undecomposed case's cloud of the start
+    time or generates it on the undecomposed mesh: the wall layers are
+    made from whole patches and the hydrostatic start needs whole columns.
+    The sphDecomposition then sends every particle to its owner.
 
     v1912's decomposePar and reconstructPar move each particle onto the
     mesh (the wall layers outside it collapse onto the wall faces), so
@@ -69,10 +69,10 @@ bool Foam::sphInitialState::readOrGenerateParallel()
     if (nWith > 0)
     {
         FatalErrorInFunction
-            << "Processor clouds " << cloud_.name() << " at time " << t << " on "
-            << nWith << " of " << Pstream::nProcs() << " processors: the"
-            << " others have none (a decomposition of another run, or"
-            << " removed in part)." << nl
+            << "Processor clouds " << cloud_.name() << " at time " << t
+            << " on " << nWith << " of " << Pstream::nProcs()
+            << " processors: the others have none (a decomposition of"
+            << " another run, or removed in part)." << nl
             << "    Remove processor*/" << t << "/lagrangian to start from the"
             << " undecomposed case's cloud, or restore them"
             << exit(FatalError);
@@ -95,7 +95,8 @@ bool Foam::sphInitialState::readOrGenerateParallel()
             Time serialTime
             (
                 Time::controlDictName, cloud_.time().rootPath(),
-                cloud_.time().globalCaseName(), "system", "constant", false, false
+                cloud_.time().globalCaseName(), "system", "constant",
+                false, false
             );
             serialTime.setTime(cloud_.time());
             fvMesh serialMesh

@@ -178,7 +178,12 @@ public:
 
         //- Give the processors the particles about their mesh cells too
         //  (sphToMesh); collective, outside a step
-        void requireMeshHalo(sphParticles& P, sphRates& R, const bool withRates);
+        void requireMeshHalo
+        (
+            sphParticles& P,
+            sphRates& R,
+            const bool withRates
+        );
 
     // Access
 
