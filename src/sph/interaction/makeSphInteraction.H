@@ -7,25 +7,33 @@ License
 Description
     makeSphInteraction(formulation, kernel, viscosity, XSPH, wallForce,
     densityDiffusion) compiles and registers one combination, in the manner
-    of makeThermo.H: the formulation (weaklyCompressible or Riemann) is the
-    class template, the others its policies. The combinations compiled are
-    listed, one line each, in combinations/ (one .C per kernel and
-    formulation): the one list there is.
+    of makeThermo.H: pairSweep with the formulation's flux policy
+    (sphFormulations::weaklyCompressible = monaghanFlux, Riemann =
+    acousticRiemannFlux) and the other models as its policies, under the
+    name formulation<kernel,viscosity,XSPH,wallForce,densityDiffusion>.
+    The combinations compiled are listed, one line each, in combinations/
+    (one .C per kernel, delta-SPH and formulation): the one list there is.
+
+    A new formulation is a flux policy in formulation/<name>/ (see
+    monaghanFlux.H), its typedef sphFormulations::<name>, its include
+    below and its lines in combinations/.
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef makeSphInteraction_H
 #define makeSphInteraction_H
 
-#include "weaklyCompressible.H"
-#include "Riemann.H"
+#include "pairSweep.H"
+#include "monaghanFlux.H"
+#include "acousticRiemannFlux.H"
 #include "addToRunTimeSelectionTable.H"
 
 #define makeSphInteraction(F, K, V, X, WF, DD)                                \
     namespace Foam                                                            \
     {                                                                         \
-        typedef F                                                             \
+        typedef pairSweep                                                     \
         <                                                                     \
+            sphFormulations::F,                                               \
             sphKernels::K, sphViscosityModels::V, sphXsphModels::X,           \
             sphWallForceModels::WF, sphDensityDiffusionModels::DD             \
         > F##K##V##X##WF##DD;                                                 \

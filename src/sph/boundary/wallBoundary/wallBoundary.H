@@ -21,7 +21,8 @@ Description
         2007; the paper's walls). No wall pass.
       - Adami: the wall pressure is extrapolated from the fluid, with gravity
         and the wall's own acceleration (Adami, Hu & Adams 2012), and the
-        wall velocity mirrors the fluid's (no-slip or free-slip).
+        wall velocity the viscous term sees mirrors the fluid's (no-slip
+        or free-slip).
 
     A Lennard-Jones force (wallForce) may be added to either.
 
@@ -116,7 +117,8 @@ public:
     ) = 0;
 
     //- Velocity of each wall particle in the fluid sweep's viscous term
-    //  (and the Riemann states); entries of fluid particles are not read
+    //  only (the pressure, continuity and Riemann terms take the wall
+    //  particle's own velocity: pairSweep.H); fluid entries are not read
     virtual const UList<vector>& velocity(const sphParticles& P) const = 0;
 
     //- After each stage of the integrator

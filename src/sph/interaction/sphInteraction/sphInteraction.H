@@ -13,15 +13,17 @@ Description
     compile-time compositions of a kernel and per-pair policies (viscosity,
     XSPH, wall force, density diffusion), the way thermophysics composes
     thermoType, so a term a case switches off is not in its loop at all.
-    The formulation is the class template: weaklyCompressible (Monaghan's
-    pressure gradient, artificial viscosity available) or Riemann (Zhang,
-    Hu & Adams 2017). New() composes the name
+    Every formulation is the one sweep pairSweep with its pair flux as a
+    policy: weaklyCompressible (monaghanFlux: Monaghan's pressure
+    gradient, artificial viscosity available) or Riemann
+    (acousticRiemannFlux: Zhang, Hu & Adams 2017). New() composes the name
 
         formulation<kernel,viscosity,XSPH|none,wallForce,densityDiffusion>
 
-    from constant/sphProperties and looks it up; combinations/ (one .C per kernel) is the
-    one list of compiled combinations (one line each), and a combination
-    not listed is a fatal error naming the nearest listed ones.
+    from constant/sphProperties and looks it up; combinations/ (one .C per
+    kernel, delta-SPH and formulation) is the one list of compiled
+    combinations (one line each), and a combination not listed is a fatal
+    error naming the nearest listed ones.
 
 Usage
     \verbatim
@@ -210,8 +212,9 @@ public:
     //- Rates of the owned particles (a ghost's are left to its owner);
     //  every particle's p must be up to date, and the wall
     //  particles' p, rho set by the wall model. Uwall: the velocity each
-    //  wall particle presents to the viscous term (and the Riemann states);
-    //  wallDensity: whether wall particles evolve a density.
+    //  wall particle presents to the viscous term only; the pressure,
+    //  continuity and Riemann terms take its own velocity U (pairSweep.H
+    //  says why); wallDensity: whether wall particles evolve a density.
     virtual void rates
     (
         const sphParticles& particles,

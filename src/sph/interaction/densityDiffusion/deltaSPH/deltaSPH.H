@@ -9,7 +9,8 @@ Class
 
 Description
     Density diffusion in the continuity equation (delta-SPH), compile-time
-    policies of weaklyCompressible. Continuity alone lets the density of
+    policies of pairSweep (weaklyCompressible only: Riemann's flux has its
+    own density dissipation). Continuity alone lets the density of
     weakly compressible SPH drift into high-frequency noise that grows into
     spurious pressures, worst after impacts. Molteni & Colagrossi (2009)
     add a diffusive term, here with the hydrostatic correction of Fourtakas

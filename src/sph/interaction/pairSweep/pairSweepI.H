@@ -7,12 +7,12 @@ License
 
 template
 <
-    class Kernel, class Viscosity, class Xsph, class WallForce,
+    class Flux, class Kernel, class Viscosity, class Xsph, class WallForce,
     class DensityDiffusion
 >
-void Foam::Riemann
+void Foam::pairSweep
 <
-    Kernel, Viscosity, Xsph, WallForce, DensityDiffusion
+    Flux, Kernel, Viscosity, Xsph, WallForce, DensityDiffusion
 >::rates
 (
     const sphParticles& P,
@@ -36,13 +36,13 @@ void Foam::Riemann
 
 template
 <
-    class Kernel, class Viscosity, class Xsph, class WallForce,
+    class Flux, class Kernel, class Viscosity, class Xsph, class WallForce,
     class DensityDiffusion
 >
 template<class Real>
-void Foam::Riemann
+void Foam::pairSweep
 <
-    Kernel, Viscosity, Xsph, WallForce, DensityDiffusion
+    Flux, Kernel, Viscosity, Xsph, WallForce, DensityDiffusion
 >::ratesOf
 (
     const sphParticles& P,
@@ -60,18 +60,18 @@ void Foam::Riemann
     const UList<point>& x = P.x;
     const UList<vector>& U = P.U;
     const UList<scalar>& rho = P.rho;
-    const UList<scalar>& p = P.p;
     const UList<label>& kind = P.kind;
 
     const scalar eps = xsph_.epsilon();
     // delta-SPH's hydrostatic correction follows this evaluation's gravity
     const DensityDiffusion densityDiffusion(densityDiffusion_, g);
-    const Real invZ = 1/impedance_;
-    const Real impedance = impedance_;
-    const Real betaSlope = limiter_/c0_;
-    const vec rho0g = toReal<Real>(rho0_*g);
     prepare(P);
     const UList<scalar>& invRho = invRho_;
+    // The flux's per-evaluation constants and inputs, in Real
+    const typename Flux::template evaluation<Real> flux
+    (
+        flux_, P, pOverRho2_, g
+    );
 
     #pragma omp parallel for schedule(dynamic, 256)
     for (label a = 0; a < n; ++a)
@@ -83,33 +83,16 @@ void Foam::Riemann
         }
 
         const vector& ua = U[a];
+        const Real pA = flux.ofParticle(a);
         Real drho = 0;
-        const Real rhoA = rho[a];
-        const Real pA = p[a];
         vec acc(Zero);
         vec dx(Zero);
 
         sphPairOf<Real> q;
-        q.rhoA = rhoA;
+        q.rhoA = rho[a];
         q.invRhoA = invRho[a];
 
-        // The pressure and density fluxes of one pair, from the Riemann
-        // state between a and b (uab uses the real wall velocity for a
-        // wall particle, not the viscous ghost); q is set
-        auto riemannFluxes = [&](const label b, const Real r, const vec& uab)
-        {
-            const Real pB = p[b];
-            const Real ur = uab & q.rab;
-            const Real uJump = -ur/r;
-            const Real beta = min(betaSlope*max(uJump, Real(0)), Real(1));
-            const Real pStar = Real(0.5)*(pA + pB + beta*impedance*uJump);
-
-            acc -= (2*q.mb*pStar*q.invRhoA*q.invRhoB*q.F)*q.rab;
-            drho +=
-                rhoA*(q.mb*q.invRhoB)
-               *(ur + r*(pA - pB - (rho0g & q.rab))*invZ)*q.F;
-        };
-
+        // Fluid neighbours: every term
         nbrs.forEachFluidNeighbour
         (
             a, x,
@@ -119,7 +102,7 @@ void Foam::Riemann
                 const Real r = std::sqrt(q.r2);
                 q.F = kernel_.template gradFactor<Real>(r);
                 const vec uab = toReal<Real>(ua - U[b]);
-                riemannFluxes(b, r, uab);
+                flux.add(q, pA, b, r, uab, acc, drho);
 
                 if constexpr (Viscosity::enabled)
                 {
@@ -133,12 +116,16 @@ void Foam::Riemann
                 {
                     dx += xsph_.term
                     (
-                        q.mb, rhoA, q.rhoB, uab, kernel_.template W<Real>(r)
+                        q.mb, q.rhoA, q.rhoB, uab,
+                        kernel_.template W<Real>(r)
                     );
                 }
             }
         );
 
+        // Wall neighbours: the flux takes the wall particle's own velocity
+        // U[b], the viscous term the wall model's Uwall[b] (pairSweep.H);
+        // the wall force acts; no density diffusion or XSPH
         nbrs.forEachWallNeighbour
         (
             a, x,
@@ -147,7 +134,7 @@ void Foam::Riemann
                 setNeighbour(q, P, b, rab, r2);
                 const Real r = std::sqrt(q.r2);
                 q.F = kernel_.template gradFactor<Real>(r);
-                riemannFluxes(b, r, toReal<Real>(ua - U[b]));
+                flux.add(q, pA, b, r, toReal<Real>(ua - U[b]), acc, drho);
 
                 if constexpr (Viscosity::enabled)
                 {

@@ -1,0 +1,148 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::sphFormulations::acousticRiemannFlux
+
+Description
+    The pair flux of the Riemann formulation, a policy of pairSweep: the
+    linearised acoustic Riemann solver with the low-dissipation limiter of
+    Zhang, Hu & Adams (2017), J. Comput. Phys. 335, 605. Each pair a, b is
+    a one-dimensional Riemann problem along e = (x_b - x_a)/r, left state
+    a, right state b (U_L = u_a.e, U_R = u_b.e):
+
+        P* = (p_a + p_b)/2 + beta rho0 c0 (U_L - U_R)/2
+        U* = (U_L + U_R)/2 + (p_a - p_b)/(2 rho0 c0)
+        beta = min(3 max(U_L - U_R, 0)/c0, 1)          (the limiter)
+
+    so that the pressure is dissipated only where particles approach each
+    other (an impact), in proportion to the approach speed, and not at all
+    in expansion or shear. Then, with V_b = m_b/rho_b:
+
+        du_a/dt   = -2 sum_b m_b P* / (rho_a rho_b) grad_a W_ab
+        drho_a/dt =  2 rho_a sum_b V_b (u_a - u*_ab) . grad_a W_ab
+                  =  rho_a sum_b V_b [u_ab . r_ab + r (p_a - p_b)'/(rho0 c0)] F_ab
+
+    where u*_ab is the pair mean with its e-component replaced by U*. The
+    departure from the paper: (p_a - p_b)' = p_a - p_b - rho0 g . r_ab is
+    the pressure difference less its hydrostatic part, so that the density
+    dissipation does not drive a still column towards uniform density (the
+    paper re-initialises density by summation every step instead; the same
+    correction as Fourtakas et al. 2019 make to delta-SPH). rho0 c0 stands
+    for the pair's mean acoustic impedance, as in SPHinXsys.
+
+    A wall particle's states are its pressure from the wall model and its
+    own, prescribed velocity, not the no-slip mirror (pairSweep.H says why).
+    The limiter replaces artificial viscosity and the density dissipation
+    replaces delta-SPH: no density diffusion is compiled with it.
+
+Usage
+    \verbatim
+        formulation Riemann;
+        viscosity   laminar;            // none | laminar
+    \endverbatim
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphFormulations_acousticRiemannFlux_H
+#define sphFormulations_acousticRiemannFlux_H
+
+#include "sphParticles.H"
+#include "sphParameters.H"
+#include "sphPair.H"
+
+namespace Foam
+{
+namespace sphFormulations
+{
+
+struct acousticRiemannFlux
+{
+    static constexpr bool withDensityDiffusion = false;
+
+    //- Limiter slope (3: Zhang, Hu & Adams 2017)
+    static constexpr scalar limiter = 3;
+
+    //- rho0 c0, the acoustic impedance of the pair
+    const scalar impedance;
+    const scalar c0;
+    const scalar rho0;
+
+    acousticRiemannFlux(const dictionary&, const sphParameters& params)
+    :
+        impedance(params.rho0*params.c0),
+        c0(params.c0),
+        rho0(params.rho0)
+    {}
+
+    //- One evaluation's inputs, in the pair arithmetic Real
+    template<class Real>
+    class evaluation
+    {
+        const UList<scalar>& p_;
+        const Real invZ_;
+        const Real impedance_;
+        const Real betaSlope_;
+        //- rho0 g of this evaluation, for the hydrostatic part
+        const Vector<Real> rho0g_;
+
+    public:
+
+        evaluation
+        (
+            const acousticRiemannFlux& f,
+            const sphParticles& P,
+            const UList<scalar>&,
+            const vector& g
+        )
+        :
+            p_(P.p),
+            invZ_(1/f.impedance),
+            impedance_(f.impedance),
+            betaSlope_(f.limiter/f.c0),
+            rho0g_(f.rho0*g.x(), f.rho0*g.y(), f.rho0*g.z())
+        {}
+
+        //- What particle a brings to each of its pairs: p_a
+        Real ofParticle(const label a) const
+        {
+            return p_[a];
+        }
+
+        //- Add pair a-b's terms to acc and drho from the Riemann state
+        //  between a and b (q set, r = |x_ab|, uab = u_a - u_b)
+        void add
+        (
+            const sphPairOf<Real>& q,
+            const Real pA,
+            const label b,
+            const Real r,
+            const Vector<Real>& uab,
+            Vector<Real>& acc,
+            Real& drho
+        ) const
+        {
+            const Real pB = p_[b];
+            const Real ur = uab & q.rab;
+            const Real uJump = -ur/r;
+            const Real beta = min(betaSlope_*max(uJump, Real(0)), Real(1));
+            const Real pStar = Real(0.5)*(pA + pB + beta*impedance_*uJump);
+
+            acc -= (2*q.mb*pStar*q.invRhoA*q.invRhoB*q.F)*q.rab;
+            drho +=
+                q.rhoA*(q.mb*q.invRhoB)
+               *(ur + r*(pA - pB - (rho0g_ & q.rab))*invZ_)*q.F;
+        }
+    };
+};
+
+//- The name formulation selects it by
+typedef acousticRiemannFlux Riemann;
+
+} // End namespace sphFormulations
+} // End namespace Foam
+
+#endif
