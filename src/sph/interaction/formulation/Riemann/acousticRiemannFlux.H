@@ -24,7 +24,7 @@ Description
 
         du_a/dt   = -2 sum_b m_b P* / (rho_a rho_b) grad_a W_ab
         drho_a/dt =  2 rho_a sum_b V_b (u_a - u*_ab) . grad_a W_ab
-                  =  rho_a sum_b V_b [u_ab . r_ab + r (p_a - p_b)'/(rho0 c0)] F_ab
+                  =  rho_a sum_b V_b [u_ab.r_ab + r (p_a - p_b)'/(rho0 c0)] F_ab
 
     where u*_ab is the pair mean with its e-component replaced by U*. The
     departure from the paper: (p_a - p_b)' = p_a - p_b - rho0 g . r_ab is
