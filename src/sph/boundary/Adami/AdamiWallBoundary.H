@@ -24,9 +24,9 @@ Description
         noSlip    u_ghost = 2 u_w - u~_w
         freeSlip  u_ghost = u~_w + 2 ((u_w - u~_w) . n) n    (normal only)
 
-    with n the wall patch's normal. The continuity equation of the
-    weakly compressible sweep keeps the prescribed u_w (PySPH's choice);
-    the Riemann sweep takes u_ghost as the wall's state (SPHinXsys').
+    with n the wall patch's normal. u_ghost serves the viscous term only:
+    the continuity and pressure terms of both formulations, and the
+    Riemann states, take the prescribed u_w (pairSweep.H says why).
 
     Wall particles with no fluid in their support get p = 0, rho0 and u_w.
     clipNegativePressure keeps p_w >= 0, so that a wall never pulls water

@@ -87,7 +87,7 @@ void Foam::sphInteraction::printChoices(Ostream& os, const wordList& asked)
     }
 
     os  << nl << "The compiled combinations nearest to it (" << nearest
-        << " model(s) apart; the list is interaction/combinations/ (one .C per kernel)):"
+        << " model(s) apart; the list is interaction/combinations/ (one .C per kernel or family)):"
         << nl;
     for (const word& key : keys)
     {
