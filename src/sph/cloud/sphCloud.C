@@ -678,10 +678,37 @@ bool Foam::sphCloud::samplesAt(const point& p) const
 }
 
 
+const Foam::linkedCellList& Foam::sphCloud::sampleSearch() const
+{
+    const label now = time().timeIndex();
+    if (!sampleSearch_ || sampleSearchIndex_ != now)
+    {
+        // The mesh and the particles, of all processors (one reduction):
+        // the serial run's lattice, the same sums
+        boundBox bb(mesh_.points(), false);
+        bb.add(boundBox(particles_.x, false));
+        reduce
+        (
+            bb,
+            [](boundBox a, const boundBox& b) { a.add(b); return a; }
+        );
+        bb.inflate(1e-6);
+        sampleSearch_.reset
+        (
+            new linkedCellList(bb, kernel_->radius(), mesh_.solutionD())
+        );
+        sampleSearch_->buildSorted(particles_.x, particles_.origId);
+        sampleSearchIndex_ = now;
+    }
+    return *sampleSearch_;
+}
+
+
 void Foam::sphCloud::requireMeshHalo()
 {
     if (decomp_ && decomp_->requireMeshHalo(mesh_))
     {
+        sampleSearch_.clear();
         // Called at a write, after which the lists are rebuilt anyway: at
         // the same positions, so the same lists and sums as without it
         rebuild();

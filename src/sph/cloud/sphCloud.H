@@ -152,6 +152,11 @@ class sphCloud
     autoPtr<sphInteraction> interaction_;
     autoPtr<sphTimeIntegration> integrator_;
     autoPtr<linkedCellList> search_;
+
+    //- The samplers' cell list and the time index it was built at
+    //  (sampleSearch())
+    mutable autoPtr<linkedCellList> sampleSearch_;
+    mutable label sampleSearchIndex_ = -1;
     autoPtr<neighbourList> neighbours_;
     autoPtr<vtpSeriesWriter> vtp_;
     autoPtr<wallMotion> motion_;
@@ -364,6 +369,13 @@ public:
         //  in parallel the owner of p's bin, which holds every particle
         //  within the kernel's reach of p
         bool samplesAt(const point& p) const;
+
+        //- The particles by cell of a lattice over the mesh and their
+        //  current positions (of all processors), each cell's in origId
+        //  order so that serial and parallel runs sum alike, for the
+        //  samplers: built on the first use in a time step and shared by
+        //  every function object of it. Collective when it builds.
+        const linkedCellList& sampleSearch() const;
 
         //- Particles of all processors, of all kinds or of kind k
         label nParticlesGlobal() const;

@@ -11,7 +11,6 @@ License
 #include "sphCloud.H"
 #include "sphCheck.H"
 #include "addToRunTimeSelectionTable.H"
-#include "sphSampling.H"
 
 namespace Foam
 {

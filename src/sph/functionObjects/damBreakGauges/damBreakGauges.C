@@ -73,17 +73,37 @@ bool Foam::functionObjects::damBreakGauges::fromCloud
         if (x.y() - floor_ < band) frontHighest = max(frontHighest, x.x() + 0.5*dx);
         if (x.x() - wall_ < band) topHighest = max(topHighest, x.y() + 0.5*dx);
     }
-    reduce(frontHighest, maxOp<scalar>());
-    reduce(topHighest, maxOp<scalar>());
 
-    // Along the floor and up the wall, to the far side of the mesh
+    // Along the floor and up the wall, to the far side of the mesh; the
+    // highest of each processor and the wet fractions in one batch: one
+    // reduction for the row
     const boundBox bb(mesh_.bounds());
-    const sphSampling sampling(*cloudPtr);
+    sphSampling sampling(*cloudPtr);
     const point corner(wall_, floor_, bb.centre().z());
     const vector ex(1, 0, 0), ey(0, 1, 0);
     const scalar ds = 0.25*dx;
-    front = wall_ + sampling.level(corner, ex, bb.max().x() - wall_, ds, ey, band);
-    top = floor_ + sampling.level(corner, ey, bb.max().y() - floor_, ds, ex, band);
+    const sphSampling::line floorLine
+    {
+        corner, ex, bb.max().x() - wall_, ds, ey, band
+    };
+    const sphSampling::line wallLine
+    {
+        corner, ey, bb.max().y() - floor_, ds, ex, band
+    };
+    const label frontOf = sampling.perProcessor(frontHighest);
+    const label topOf = sampling.perProcessor(topHighest);
+    const label floorFirst = sampling.wetFraction(floorLine);
+    const label wallFirst = sampling.wetFraction(wallLine);
+    sampling.share();
+
+    const UList<scalar>& v = sampling.values();
+    for (label proci = 0; proci < Pstream::nProcs(); ++proci)
+    {
+        frontHighest = max(frontHighest, v[frontOf + proci]);
+        topHighest = max(topHighest, v[topOf + proci]);
+    }
+    front = wall_ + sampling.level(floorLine, floorFirst);
+    top = floor_ + sampling.level(wallLine, wallFirst);
     return true;
 }
 

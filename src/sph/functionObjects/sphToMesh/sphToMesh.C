@@ -7,7 +7,6 @@ License
 
 #include "sphToMesh.H"
 #include "sphCloud.H"
-#include "sphSampling.H"
 #include "zeroGradientFvPatchFields.H"
 #include "IFstream.H"
 #include "addToRunTimeSelectionTable.H"

@@ -97,11 +97,13 @@ void Foam::functionObjects::wallForces::makePoints(const scalar dx)
         const scalar ds1 = (hi1 - lo1)/n1;
         const scalar ds2 = twoD ? 1 : (hi2 - lo2)/n2;
 
-        DynamicList<point> pts(n1*n2);
+        pointField grid(n1*n2);
+        boolList inside(grid.size(), true);
         for (label j = 0; j < n2; ++j)
         for (label i = 0; i < n1; ++i)
         {
-            point p = o + (lo1 + (i + 0.5)*ds1)*t1;
+            point& p = grid[i + n1*j];
+            p = o + (lo1 + (i + 0.5)*ds1)*t1;
             if (twoD)
             {
                 p -= (p & eDir)*eDir;
@@ -110,11 +112,20 @@ void Foam::functionObjects::wallForces::makePoints(const scalar dx)
             else
             {
                 p += (lo2 + (j + 0.5)*ds2)*t2;
-                // Over the wall's face: in some processor's cell
-                const bool inside = mesh_.findCell(p - 1e-3*dx*n) >= 0;
-                if (!returnReduce(inside, orOp<bool>())) continue;
+                inside[i + n1*j] = mesh_.findCell(p - 1e-3*dx*n) >= 0;
             }
-            pts.append(p);
+        }
+        // Over the wall's face: in some processor's cell (3D; one
+        // reduction for the patch)
+        if (!twoD)
+        {
+            Pstream::listCombineGather(inside, orEqOp<bool>());
+            Pstream::listCombineScatter(inside);
+        }
+        DynamicList<point> pts(grid.size());
+        forAll(grid, k)
+        {
+            if (inside[k]) pts.append(grid[k]);
         }
         points_[pi].transfer(pts);
         areas_[pi].setSize(points_[pi].size(), ds1*ds2);
@@ -161,9 +172,22 @@ bool Foam::functionObjects::wallForces::write()
     {
         makePoints(spacing_*cloudPtr->parameters().dx);
     }
-    const sphSampling sampling(*cloudPtr);
+    sphSampling sampling(*cloudPtr);
     const auto type = sphSampling::interpolationType(interpolation_);
     const scalar offset = sampling.supportOffset(offset_);
+
+    // Every patch's points in one batch: one reduction for the row
+    labelList first(patchIds_.size());
+    forAll(patchIds_, pi)
+    {
+        vector shift, aw;
+        sampling.patchMotion(patchIds_[pi], time_.value(), shift, aw);
+        first[pi] = sampling.wallPressure
+        (
+            pointField(points_[pi] + shift), normals_[pi], offset, type, aw
+        );
+    }
+    sampling.share();
 
     if (openCsv("wallForces.csv"))
     {
@@ -180,17 +204,10 @@ bool Foam::functionObjects::wallForces::write()
     file_() << time_.value();
     forAll(patchIds_, pi)
     {
-        vector shift, aw;
-        sampling.patchMotion(patchIds_[pi], time_.value(), shift, aw);
-
         scalar F = 0;
         forAll(points_[pi], i)
         {
-            F +=
-                sampling.wallPressure
-                (
-                    points_[pi][i] + shift, normals_[pi], offset, type, aw
-                )*areas_[pi][i];
+            F += sampling.values()[first[pi] + i]*areas_[pi][i];
         }
         const vector Fv = F*normals_[pi];
         file_() << ',' << Fv.x() << ',' << Fv.y() << ',' << Fv.z();

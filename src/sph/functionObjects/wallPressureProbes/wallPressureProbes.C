@@ -7,6 +7,7 @@ License
 
 #include "wallPressureProbes.H"
 #include "sphSampling.H"
+#include "sphParallel.H"
 #include "sphCheck.H"
 #include "wallPolyPatch.H"
 #include "addToRunTimeSelectionTable.H"
@@ -49,42 +50,50 @@ void Foam::functionObjects::wallPressureProbes::findNormals()
         }
     }
 
-    normals_.setSize(probes_.size());
+    normals_.setSize(probes_.size(), Zero);
     patchOf_.setSize(probes_.size(), -1);
+    scalarField d2(probes_.size(), GREAT);
     forAll(probes_, i)
     {
-        scalar d2 = GREAT;
         for (const label id : ids)
         {
             const polyPatch& pp = pbm[id];
             forAll(pp, facei)
             {
                 const scalar d = magSqr(pp.faceCentres()[facei] - probes_[i]);
-                if (d < d2)
+                if (d < d2[i])
                 {
-                    d2 = d;
+                    d2[i] = d;
                     normals_[i] = pp.faceNormals()[facei];
                     patchOf_[i] = id;
                 }
             }
         }
-        // The nearest face of all processors (the lowest processor of a
-        // tie) gives its normal and patch to all
-        const scalar d2Min = returnReduce(d2, minOp<scalar>());
-        const label from = returnReduce
-        (
-            d2 == d2Min && patchOf_[i] >= 0 ? Pstream::myProcNo() : labelMax,
-            minOp<label>()
-        );
-        const bool mine = from == Pstream::myProcNo();
-        normals_[i] = returnReduce(mine ? normals_[i] : vector(Zero), sumOp<vector>());
-        patchOf_[i] = returnReduce(mine ? patchOf_[i] : label(0), sumOp<label>());
-        if (from == labelMax)
+    }
+
+    // The nearest face of all processors (the lowest processor of a tie)
+    // gives its normal and patch to all: two reductions for all probes
+    scalarField d2Min(d2);
+    Pstream::listCombineGather(d2Min, minEqOp<scalar>());
+    Pstream::listCombineScatter(d2Min);
+    boolList nearest(probes_.size());
+    List<Tuple2<vector, label>> face(probes_.size());
+    forAll(probes_, i)
+    {
+        nearest[i] = d2[i] == d2Min[i] && patchOf_[i] >= 0;
+        face[i] = Tuple2<vector, label>(normals_[i], patchOf_[i]);
+    }
+    const labelList from(sphParallel::fromLowest(nearest, face));
+    forAll(probes_, i)
+    {
+        if (from[i] == labelMax)
         {
             FatalErrorInFunction
                 << "No wall patch for the probes of function object "
                 << name() << exit(FatalError);
         }
+        normals_[i] = face[i].first();
+        patchOf_[i] = face[i].second();
     }
 }
 
@@ -170,7 +179,7 @@ bool Foam::functionObjects::wallPressureProbes::write()
 {
     const sphCloud* cloudPtr = findCloud();
     if (!cloudPtr) return false;
-    const sphSampling sampling(*cloudPtr);
+    sphSampling sampling(*cloudPtr);
     if (normals_.empty())
     {
         findNormals();
@@ -182,11 +191,27 @@ bool Foam::functionObjects::wallPressureProbes::write()
     }
     const scalar offset = sampling.supportOffset(offset_);
 
+    // Every probe's face points in one batch: one reduction for the row
+    const auto type = sphSampling::interpolationType(interpolation_);
+    labelList first(probes_.size());
+    forAll(probes_, i)
+    {
+        vector shift, aw;
+        sampling.patchMotion(patchOf_[i], time_.value(), shift, aw);
+        const point xc(probes_[i] + shift);
+        pointField xw(faces_[i].size());
+        forAll(faces_[i], k)
+        {
+            xw[k] = xc + faces_[i][k];
+        }
+        first[i] = sampling.wallPressure(xw, normals_[i], offset, type, aw);
+    }
+    sampling.share();
+
     if (openCsv("wallPressure.csv"))
     {
         file_() << "# wall pressure (Pa), "
-                << sphSampling::interpolationNames
-                   [sphSampling::interpolationType(interpolation_)]
+                << sphSampling::interpolationNames[type]
                 << " kernel interpolation of the fluid particles about "
                 << offset << " inside the wall" << nl;
         if (sensorDiameter_ > 0)
@@ -198,21 +223,17 @@ bool Foam::functionObjects::wallPressureProbes::write()
         writePointColumns("p", probes_, sensorDiameter_ > 0 ? "centre" : "");
     }
 
-    const auto type = sphSampling::interpolationType(interpolation_);
     file_() << time_.value();
     scalarList centre(probes_.size(), Zero);
     forAll(probes_, i)
     {
-        vector shift, aw;
-        sampling.patchMotion(patchOf_[i], time_.value(), shift, aw);
-        const point xc(probes_[i] + shift);
         scalar sum = 0;
-        for (const vector& o : faces_[i])
+        forAll(faces_[i], k)
         {
-            const scalar p =
-                sampling.wallPressure(xc + o, normals_[i], offset, type, aw);
+            const scalar p = sampling.values()[first[i] + k];
             sum += p;
-            if (magSqr(o) == 0) centre[i] = p;  // the face points include it
+            // The face points include the centre
+            if (magSqr(faces_[i][k]) == 0) centre[i] = p;
         }
         file_() << ',' << sum/faces_[i].size();
     }

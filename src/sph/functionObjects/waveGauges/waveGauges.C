@@ -59,7 +59,16 @@ bool Foam::functionObjects::waveGauges::write()
     const sphParameters& par = cloudPtr->parameters();
     const vector up = mag(par.g) > 0 ? -par.g/mag(par.g) : vector(0, 1, 0);
     const scalar ds = resolution_*par.dx;
-    const sphSampling sampling(*cloudPtr);
+    // Every gauge's samples in one batch: one reduction for the row
+    sphSampling sampling(*cloudPtr);
+    List<sphSampling::line> lines(points_.size());
+    labelList first(points_.size());
+    forAll(points_, gi)
+    {
+        lines[gi] = {points_[gi], up, height_, ds, Zero, 0};
+        first[gi] = sampling.wetFraction(lines[gi]);
+    }
+    sampling.share();
 
     if (openCsv("waveGauges.csv"))
     {
@@ -72,7 +81,7 @@ bool Foam::functionObjects::waveGauges::write()
     forAll(points_, gi)
     {
         const point& base = points_[gi];
-        const scalar surface = sampling.level(base, up, height_, ds);
+        const scalar surface = sampling.level(lines[gi], first[gi]);
         file_() << ',' << (base & up) + surface - datum_;
     }
     file_() << endl;

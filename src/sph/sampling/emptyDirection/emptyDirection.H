@@ -52,8 +52,6 @@ public:
 
     bool empty() const { return dir_ < 0; }
 
-    scalar midPlane() const { return midPlane_; }
-
     //- Unit vector along the empty direction (zero in 3D)
     vector unit() const
     {

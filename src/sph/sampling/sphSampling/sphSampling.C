@@ -8,6 +8,7 @@ License
 #include "sphSampling.H"
 #include "sphCheck.H"
 #include "kernelFit.H"
+#include "sphParallel.H"
 
 const Foam::Enum<Foam::sphSampling::interpolationType>
 Foam::sphSampling::interpolationNames
@@ -19,39 +20,17 @@ Foam::sphSampling::interpolationNames
 });
 
 
-namespace
-{
-    Foam::boundBox searchBounds(const Foam::sphCloud& c)
-    {
-        using namespace Foam;
-        const fvMesh& mesh = refCast<const fvMesh>(c.db());
-        // Of all processors: the serial run's lattice, the same sums
-        boundBox bb(mesh.points(), true);
-        bb.add(boundBox(c.particles().x, true));
-        bb.inflate(1e-6);
-        return bb;
-    }
-}
-
-
 Foam::sphSampling::sphSampling(const sphCloud& cloud)
 :
     cloud_(cloud),
-    search_
-    (
-        searchBounds(cloud),
-        cloud.kernel().radius(),
-        refCast<const fvMesh>(cloud.db()).solutionD()
-    ),
+    search_(cloud.sampleSearch()),
     empty_
     (
         refCast<const fvMesh>(cloud.db()).solutionD(),
         refCast<const fvMesh>(cloud.db()).bounds()
     ),
     solutionD_(refCast<const fvMesh>(cloud.db()).solutionD())
-{
-    search_.buildSorted(cloud.particles().x, cloud.particles().origId);
-}
+{}
 
 
 Foam::sphSampling::interpolationType Foam::sphSampling::readInterpolation
@@ -91,41 +70,42 @@ void Foam::sphSampling::patchMotion
 }
 
 
-Foam::scalar Foam::sphSampling::fromOwner(const scalar v) const
+// * * * * * * * * * * * * * * * * The batch * * * * * * * * * * * * * * * //
+
+Foam::label Foam::sphSampling::append(const bool held, const scalar v)
 {
-    // The owner of the point's bin evaluates it (its ghosts hold every
-    // particle within reach), the others add 0: exact, and every
-    // processor gets the serial value. Collective.
-    return Pstream::parRun() ? returnReduce(v, sumOp<scalar>()) : v;
+    values_.append(held ? v : 0);
+    held_.append(held);
+    return values_.size() - 1;
 }
 
 
-Foam::scalar Foam::sphSampling::fluidFraction(const point& x0) const
+Foam::label Foam::sphSampling::perProcessor(const scalar v)
 {
-    const point x(onPlane(x0));
-    if (!cloud_.samplesAt(x)) return fromOwner(0);
-    const sphParticles& P = cloud_.particles();
-    const sphKernel& W = cloud_.kernel();
-    scalar phi = 0;
-    search_.forEachNear
-    (
-        x, P.x,
-        [&](const label b, const vector&, const scalar r2)
-        {
-            if (P.kind[b] == sphParticles::FLUID)
-            {
-                phi += P.m[b]/P.rho[b]*W.W(Foam::sqrt(r2));
-            }
-        }
-    );
-    return fromOwner(phi);
+    const label first = values_.size();
+    for (label proci = 0; proci < Pstream::nProcs(); ++proci)
+    {
+        append(proci == Pstream::myProcNo(), v);
+    }
+    return first;
 }
 
 
-Foam::scalar Foam::sphSampling::wetFraction(const point& x0) const
+void Foam::sphSampling::share()
 {
-    const point x(onPlane(x0));
-    if (!cloud_.samplesAt(x)) return fromOwner(0);
+    // The owner of a point's bin evaluated it (its ghosts hold every
+    // particle within reach), no other: every processor gets the serial
+    // value. Collective.
+    sphParallel::fromLowest(held_, values_);
+    held_ = true;
+}
+
+
+// * * * * * * * * * * * * * Local evaluations * * * * * * * * * * * * * * //
+
+bool Foam::sphSampling::wetFraction(const point& x, scalar& v) const
+{
+    if (!cloud_.samplesAt(x)) return false;
     const sphParticles& P = cloud_.particles();
     const sphKernel& W = cloud_.kernel();
     scalar Sf = 0, Sw = 0;
@@ -138,84 +118,20 @@ Foam::scalar Foam::sphSampling::wetFraction(const point& x0) const
             (P.kind[b] == sphParticles::FLUID ? Sf : Sw) += VW;
         }
     );
-    return fromOwner(wallCorrected(Sf, Sw));
+    v = wallCorrected(Sf, Sw);
+    return true;
 }
 
 
-Foam::scalar Foam::sphSampling::level
+bool Foam::sphSampling::pressure
 (
-    const point& start,
-    const vector& dir,
-    const scalar length,
-    const scalar ds,
-    const vector& across,
-    const scalar width
-) const
-{
-    // The wettest of nBand points spread evenly across the band: a layer
-    // held off the line by a gap (the dynamic walls' stand-off) still
-    // counts, a layer thinner than about one particle row does not
-    const label nBand = width > 0 ? max(label(width/ds + 0.5), 1) : 1;
-    auto wet = [&](const point& x)
-    {
-        if (width <= 0) return wetFraction(x);
-        scalar most = 0;
-        for (label j = 0; j < nBand; ++j)
-        {
-            most = max(most, wetFraction(x + ((j + 0.5)*width/nBand)*across));
-        }
-        return most;
-    };
-
-    // From the first wet sample (a layer held off the bed by the wall
-    // model's stand-off starts above the line's start) to the first fall
-    // through 1/2 after it
-    const label n = max(label(length/ds), 1);
-    scalar below = wet(start);
-    label k = 1;
-    while (below < 0.5 && k <= n)
-    {
-        below = wet(start + min(k*ds, length)*dir);
-        ++k;
-    }
-    if (below < 0.5)
-    {
-        return 0;
-    }
-    for (; k <= n; ++k)
-    {
-        const scalar s = min(k*ds, length);
-        const scalar phi = wet(start + s*dir);
-        if (phi < 0.5)
-        {
-            const scalar s0 = (k - 1)*ds;
-            return s0 + (below - 0.5)/max(below - phi, SMALL)*(s - s0);
-        }
-        below = phi;
-    }
-    return length;
-}
-
-
-Foam::scalar Foam::sphSampling::pressure
-(
+    const point& at,
     const point& x,
-    const interpolationType type
+    const interpolationType type,
+    scalar& v
 ) const
 {
-    return pressure(x, x, type);
-}
-
-
-Foam::scalar Foam::sphSampling::pressure
-(
-    const point& at0,
-    const point& x0,
-    const interpolationType type
-) const
-{
-    const point at(onPlane(at0)), x(onPlane(x0));
-    if (!cloud_.samplesAt(x)) return fromOwner(0);
+    if (!cloud_.samplesAt(x)) return false;
     const sphParticles& P = cloud_.particles();
     const sphKernel& W = cloud_.kernel();
     const equationOfState& eos = cloud_.eos();
@@ -255,29 +171,20 @@ Foam::scalar Foam::sphSampling::pressure
             S, m, Q, (at - x)/h, solutionD_, 1e-3, c0, c
         );
     }
-    return fromOwner(c0*swp + (c & swrp));
+    v = c0*swp + (c & swrp);
+    return true;
 }
 
 
-Foam::scalar Foam::sphSampling::wallPressure
+bool Foam::sphSampling::momentumPressure
 (
     const point& xw,
-    const vector& n,
-    const scalar offset,
-    const interpolationType type,
-    const vector& aw
+    const point& xs,
+    const vector& aw,
+    scalar& v
 ) const
 {
-    if (type == WALL)
-    {
-        return wallParticlePressure(xw, aw);
-    }
-    const point xs = onPlane(xw - offset*n);
-    if (type != MOMENTUM)
-    {
-        return pressure(xw, xs, type);
-    }
-    if (!cloud_.samplesAt(xs)) return fromOwner(0);
+    if (!cloud_.samplesAt(xs)) return false;
 
     // Each particle's pressure carried to the wall point by the momentum
     // balance normal to the wall, dp = rho (g - a_w).(x_w - x_b)
@@ -294,24 +201,25 @@ Foam::scalar Foam::sphSampling::wallPressure
             if (P.kind[b] != sphParticles::FLUID) return;
             const scalar w = P.m[b]/P.rho[b]*W.W(Foam::sqrt(r2));
             sw += w;
-            swp += w*(eos.p(P.rho[b]) + P.rho[b]*(ga & (onPlane(xw) - P.x[b])));
+            swp += w*(eos.p(P.rho[b]) + P.rho[b]*(ga & (xw - P.x[b])));
         }
     );
-    return fromOwner(sw > 0 ? swp/sw : 0);
+    v = sw > 0 ? swp/sw : 0;
+    return true;
 }
 
 
-Foam::scalar Foam::sphSampling::wallParticlePressure
+bool Foam::sphSampling::wallParticlePressure
 (
-    const point& xw0,
-    const vector& aw
+    const point& xw,
+    const vector& aw,
+    scalar& v
 ) const
 {
     // The wall particles' own pressures (Adami: extrapolated from the
     // fluid), each carried to the wall point through the wall model's
     // hydrostatic balance, Shepard-averaged over a support centred on it
-    const point xw(onPlane(xw0));
-    if (!cloud_.samplesAt(xw)) return fromOwner(0);
+    if (!cloud_.samplesAt(xw)) return false;
     const sphParticles& P = cloud_.particles();
     const sphKernel& W = cloud_.kernel();
     const vector ga = cloud_.gravity() - aw;
@@ -332,5 +240,115 @@ Foam::scalar Foam::sphSampling::wallParticlePressure
             swp += w*(P.p[b] + P.rho[b]*(ga & (xw - P.x[b])));
         }
     );
-    return fromOwner(wet && sw > 0 ? swp/sw : 0);
+    v = wet && sw > 0 ? swp/sw : 0;
+    return true;
 }
+
+
+// * * * * * * * * * * * * * * Batched queries * * * * * * * * * * * * * * //
+
+Foam::label Foam::sphSampling::wetFraction(const line& l)
+{
+    // The wettest of nBand points spread evenly across the band: a layer
+    // held off the line by a gap (the dynamic walls' stand-off) still
+    // counts, a layer thinner than about one particle row does not
+    const label n = l.nSteps(), nBand = l.nBand();
+    const label first = values_.size();
+    for (label k = 0; k <= n; ++k)
+    {
+        const point x
+        (
+            k == 0 ? l.start : l.start + min(k*l.ds, l.length)*l.dir
+        );
+        for (label j = 0; j < nBand; ++j)
+        {
+            const point xj
+            (
+                l.width > 0 ? x + ((j + 0.5)*l.width/nBand)*l.across : x
+            );
+            scalar v = 0;
+            const bool held = wetFraction(onPlane(xj), v);
+            append(held, v);
+        }
+    }
+    return first;
+}
+
+
+Foam::label Foam::sphSampling::wallPressure
+(
+    const UList<point>& xw,
+    const vector& n,
+    const scalar offset,
+    const interpolationType type,
+    const vector& aw
+)
+{
+    const label first = values_.size();
+    for (const point& x : xw)
+    {
+        scalar v = 0;
+        bool held = false;
+        if (type == WALL)
+        {
+            held = wallParticlePressure(onPlane(x), aw, v);
+        }
+        else
+        {
+            const point xs = onPlane(x - offset*n);
+            held =
+                type == MOMENTUM
+              ? momentumPressure(onPlane(x), xs, aw, v)
+              : pressure(onPlane(x), xs, type, v);
+        }
+        append(held, v);
+    }
+    return first;
+}
+
+
+Foam::scalar Foam::sphSampling::level(const line& l, const label first) const
+{
+    const label n = l.nSteps(), nBand = l.nBand();
+    auto wet = [&](const label k)
+    {
+        const label i = first + k*nBand;
+        if (l.width <= 0) return values_[i];
+        scalar most = 0;
+        for (label j = 0; j < nBand; ++j)
+        {
+            most = max(most, values_[i + j]);
+        }
+        return most;
+    };
+
+    // From the first wet sample (a layer held off the bed by the wall
+    // model's stand-off starts above the line's start) to the first fall
+    // through 1/2 after it
+    scalar below = wet(0);
+    label k = 1;
+    while (below < 0.5 && k <= n)
+    {
+        below = wet(k);
+        ++k;
+    }
+    if (below < 0.5)
+    {
+        return 0;
+    }
+    for (; k <= n; ++k)
+    {
+        const scalar s = min(k*l.ds, l.length);
+        const scalar phi = wet(k);
+        if (phi < 0.5)
+        {
+            const scalar s0 = (k - 1)*l.ds;
+            return s0 + (below - 0.5)/max(below - phi, SMALL)*(s - s0);
+        }
+        below = phi;
+    }
+    return l.length;
+}
+
+
+// ************************************************************************* //

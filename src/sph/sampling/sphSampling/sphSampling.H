@@ -9,14 +9,15 @@ Class
 
 Description
     Kernel interpolation of an sphCloud's fluid particles at arbitrary
-    points, for the measuring function objects. Built at a write from the
-    current positions (its own linked-cell grid, one kernel radius per
-    cell: a query visits 9 cells in 2D, 27 in 3D). Only fluid particles
+    points, for the measuring function objects. The particles are found
+    through the cloud's sampleSearch(): one linked-cell list per time
+    step (one kernel radius per cell: a query visits 9 cells in 2D, 27 in
+    3D), shared by every function object. Only fluid particles
     contribute; V_b = m_b/rho_b and p_b = p(rho_b) of the current density.
 
-        fluid fraction   phi(x) = sum_b V_b W(|x - x_b|)
-        wet fraction     phi(x)/(1 - sum_w V_w W(|x - x_w|)), over the
-                         wall particles w (alpha.sph's wall correction)
+        wet fraction     phi(x)/(1 - sum_w V_w W(|x - x_w|)), phi(x) =
+                         sum_b V_b W(|x - x_b|), over the wall particles w
+                         (alpha.sph's wall correction)
         surface level    where the wet fraction falls through 1/2 along
                          a line (the gauges)
 
@@ -53,6 +54,22 @@ Description
     sphToMesh's default minRcond). A point with no fluid in its support
     reads 0.
 
+    Queries are batched, so that a function-object call costs one
+    reduction however many points it samples: each query evaluates its
+    points where this processor samples them (the owner of the point's
+    bin, whose ghosts hold every particle within reach) and appends the
+    values, returning the index of its first; share() then gives every
+    processor each value of its owner (sphParallel::fromLowest, one
+    collective); values() reads them.
+
+Usage
+    \verbatim
+    sphSampling sampling(cloud);
+    const label first = sampling.wetFraction(line);   // local
+    sampling.share();                                 // collective
+    const scalar eta = sampling.level(line, first);
+    \endverbatim
+
 SourceFiles
     sphSampling.C
 
@@ -63,40 +80,99 @@ SourceFiles
 
 #include "sphCloud.H"
 #include "emptyDirection.H"
+#include "DynamicList.H"
 
 namespace Foam
 {
 
 class sphSampling
 {
-    const sphCloud& cloud_;
-    linkedCellList search_;
-
-    //- A 2D case's particles lie on the mid-plane: so must the queries
-    const emptyDirection empty_;
-    const Vector<label> solutionD_;
-
-    point onPlane(const point& x) const { return empty_.onPlane(x); }
-
-    //- A sample's value on every processor: the owner's (collective)
-    scalar fromOwner(const scalar v) const;
-
 public:
 
     enum interpolationType { MOMENTUM, SHEPARD, LINEAR, WALL };
 
     static const Enum<interpolationType> interpolationNames;
 
+    //- A line along which level() finds the free surface: from start
+    //  along the unit vector dir, sampled every ds up to length, each
+    //  sample the wettest of a band of the given width along `across`
+    //  (0: the line itself)
+    struct line
+    {
+        point start;
+        vector dir;
+        scalar length;
+        scalar ds;
+        vector across;
+        scalar width;
+
+        //- Samples after the start
+        label nSteps() const { return max(label(length/ds), 1); }
+
+        //- Points across the band: evenly spread, about ds apart
+        label nBand() const
+        {
+            return width > 0 ? max(label(width/ds + 0.5), 1) : 1;
+        }
+    };
+
+
+private:
+
+    const sphCloud& cloud_;
+
+    //- The cloud's cell list of this time step
+    const linkedCellList& search_;
+
+    //- A 2D case's particles lie on the mid-plane: so must the queries
+    const emptyDirection empty_;
+    const Vector<label> solutionD_;
+
+    //- The batch: each value and whether this processor sampled it
+    DynamicList<scalar> values_;
+    DynamicList<bool> held_;
+
+    point onPlane(const point& x) const { return empty_.onPlane(x); }
+
+    //- Append a value evaluated here (held) or elsewhere (0); its index
+    label append(const bool held, const scalar v);
+
+    // Local evaluations at one point (x on the plane already): false,
+    // with v untouched, where this processor does not sample it
+
+        bool wetFraction(const point& x, scalar& v) const;
+
+        bool pressure
+        (
+            const point& at,
+            const point& x,
+            const interpolationType type,
+            scalar& v
+        ) const;
+
+        bool momentumPressure
+        (
+            const point& xw,
+            const point& xs,
+            const vector& aw,
+            scalar& v
+        ) const;
+
+        bool wallParticlePressure
+        (
+            const point& xw,
+            const vector& aw,
+            scalar& v
+        ) const;
+
+
+public:
+
+    //- Borrows the cloud's sampleSearch() (collective: it may build it)
     explicit sphSampling(const sphCloud& cloud);
 
     //- Interpolation type from keyword 'interpolation' (default momentum)
     static interpolationType readInterpolation(const dictionary& dict);
-
-    //- The wall particles' pressure at a wall point: their own
-    //  pressures (set by the wall model), each carried to the point by
-    //  p_b + rho_b (g - a_w).(x_w - x_b), Shepard-averaged over the
-    //  support centred on it; 0 with no fluid in the support (dry)
-    scalar wallParticlePressure(const point& xw, const vector& aw) const;
 
     //- Centre of the wall-pressure support inside the wall: offsetInH
     //  smoothing lengths, or the kernel radius when negative
@@ -112,66 +188,57 @@ public:
         vector& aw
     ) const;
 
-    //- sum_b V_b W over fluid particles
-    scalar fluidFraction(const point& x) const;
-
-    //- The volume fraction of water corrected for the part of the support
-    //  behind walls, as sphToMesh's alpha.sph: S_f/(1 - S_w) clipped to
-    //  [0, 1], S_w = sum V_w W over the wall particles, so
-    //  that it reads 1 in water on a wall as well as in the open
-    scalar wetFraction(const point& x) const;
-
     //- The correction itself (shared with sphMeshInterpolation)
     static scalar wallCorrected(const scalar Sf, const scalar Sw)
     {
         return min(max(Sf/max(1 - Sw, 0.1), scalar(0)), scalar(1));
     }
 
-    //- Free-surface level along a line: the distance from start along
-    //  the unit vector dir at which the wet fraction, the largest across a
-    //  band of the given width along `across` (0: the line itself), first
-    //  falls through 1/2; sampled every ds up to length and interpolated
-    //  linearly between samples. A kernel-sum gauge with sub-particle
-    //  resolution, as DualSPHysics' GaugeSwl, but wall-corrected so that
-    //  it may sit on a wall; the band lets water held off the line by a
-    //  gap (dynamic walls' stand-off) count. A line that
-    //  starts dry (a layer held off the bed by dynamic walls' stand-off)
-    //  is walked to its first wet sample first. 0 when never wet, length
-    //  when wet to the end.
-    scalar level
-    (
-        const point& start,
-        const vector& dir,
-        const scalar length,
-        const scalar ds,
-        const vector& across = Zero,
-        const scalar width = 0
-    ) const;
+    // Batched queries: local, each returns the index of its first value
 
-    //- Kernel-interpolated fluid pressure at x (0 with no fluid near)
-    scalar pressure(const point& x, const interpolationType type) const;
+        //- The volume fraction of water corrected for the part of the
+        //  support behind walls, as sphToMesh's alpha.sph: S_f/(1 - S_w)
+        //  clipped to [0, 1], S_w = sum V_w W over the wall particles, so
+        //  that it reads 1 in water on a wall as well as in the open. At
+        //  the line's samples, k = 0..nSteps() (the start, then
+        //  min(k ds, length) along dir), each at the nBand() points of its
+        //  band: value k*nBand() + j.
+        label wetFraction(const line& l);
 
-    //- Pressure fitted over the support about x, evaluated at `at`
-    //  (linear: extrapolated along the fitted gradient; shepard: p at x)
-    scalar pressure
-    (
-        const point& at,
-        const point& x,
-        const interpolationType type
-    ) const;
+        //- Wall pressure at points xw on a wall of outward normal n:
+        //  fitted about xw - offset n (offset >= the kernel radius keeps
+        //  the support in the fluid, clear of the near-wall particle
+        //  layer); aw: acceleration of the wall (momentum, wallParticles)
+        label wallPressure
+        (
+            const UList<point>& xw,
+            const vector& n,
+            const scalar offset,
+            const interpolationType type,
+            const vector& aw = Zero
+        );
 
-    //- Wall pressure at a point xw on a wall of outward normal n: fitted
-    //  about xw - offset n (offset >= the kernel radius keeps the support
-    //  in the fluid, clear of the near-wall particle layer)
-    //  aw: acceleration of the wall (momentum)
-    scalar wallPressure
-    (
-        const point& xw,
-        const vector& n,
-        const scalar offset,
-        const interpolationType type,
-        const vector& aw = Zero
-    ) const;
+        //- One value per processor, v on this one (a value to take the
+        //  maximum of, say): nProcs values, value p from processor p
+        label perProcessor(const scalar v);
+
+    //- Give every processor each value of the processor that sampled it:
+    //  one collective for everything appended since the last share
+    void share();
+
+    //- The values, all of them after share()
+    const UList<scalar>& values() const { return values_; }
+
+    //- Free-surface level along l from its wet fractions (after share(),
+    //  from index first): the distance from the start at which the wet
+    //  fraction first falls through 1/2, interpolated linearly between
+    //  samples. A kernel-sum gauge with sub-particle resolution, as
+    //  DualSPHysics' GaugeSwl, but wall-corrected so that it may sit on a
+    //  wall; the band lets water held off the line by a gap (dynamic
+    //  walls' stand-off) count. A line that starts dry (a layer held off
+    //  the bed by dynamic walls' stand-off) is walked to its first wet
+    //  sample first. 0 when never wet, length when wet to the end.
+    scalar level(const line& l, const label first) const;
 };
 
 } // End namespace Foam
