@@ -259,6 +259,15 @@ Foam::label Foam::sphCloud::nParticlesGlobal
 }
 
 
+const Foam::linkedCellList& Foam::sphCloud::sampleSearch() const
+{
+    return neighbourhood_.sampleSearch
+    (
+        particles_, kernel_->radius(), time().timeIndex()
+    );
+}
+
+
 void Foam::sphCloud::requireMeshHalo()
 {
     neighbourhood_.requireMeshHalo(particles_, rates_, ratesCurrent_);

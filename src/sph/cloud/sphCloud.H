@@ -346,6 +346,14 @@ public:
             return neighbourhood_.owns(p);
         }
 
+        //- The particles by cell of a lattice over the mesh and their
+        //  current positions (of all processors), each cell's in origId
+        //  order so that serial and parallel runs sum alike, for the
+        //  samplers: built on the first use in a time step and shared by
+        //  every function object of it (sphNeighbourhood::sampleSearch).
+        //  Collective when it builds.
+        const linkedCellList& sampleSearch() const;
+
         //- Particles of all processors, of all kinds or of kind k
         label nParticlesGlobal() const;
         label nParticlesGlobal(const sphParticles::kindType k) const;

@@ -239,6 +239,8 @@ void Foam::sphNeighbourhood::requireMeshHalo
 {
     if (decomp_ && decomp_->requireMeshHalo(mesh_))
     {
+        // The new ghosts reorder the particles within the time step
+        sampleSearch_.clear();
         // Called at a write, after which the lists are rebuilt anyway: at
         // the same positions, so the same lists and sums as without it
         rebuild(P, R, withRates);
@@ -253,6 +255,36 @@ const Foam::linkedCellList& Foam::sphNeighbourhood::sortedSearch
 {
     search_->buildSorted(P.x, P.origId);
     return *search_;
+}
+
+
+const Foam::linkedCellList& Foam::sphNeighbourhood::sampleSearch
+(
+    const sphParticles& P,
+    const scalar radius,
+    const label timeIndex
+) const
+{
+    if (!sampleSearch_ || sampleSearchIndex_ != timeIndex)
+    {
+        // The mesh and the particles, of all processors (one reduction):
+        // the serial run's lattice, the same sums
+        boundBox bb(mesh_.points(), false);
+        bb.add(boundBox(P.x, false));
+        reduce
+        (
+            bb,
+            [](boundBox a, const boundBox& b) { a.add(b); return a; }
+        );
+        bb.inflate(1e-6);
+        sampleSearch_.reset
+        (
+            new linkedCellList(bb, radius, mesh_.solutionD())
+        );
+        sampleSearch_->buildSorted(P.x, P.origId);
+        sampleSearchIndex_ = timeIndex;
+    }
+    return *sampleSearch_;
 }
 
 

@@ -77,6 +77,10 @@ class sphNeighbourhood
         //- Ownership, ghosts and balance of a parallel run (null in serial)
         autoPtr<sphDecomposition> decomp_;
 
+        //- The samplers' cell list and the time index it was built at
+        mutable autoPtr<linkedCellList> sampleSearch_;
+        mutable label sampleSearchIndex_ = -1;
+
     // The schedule
 
         //- The owned particles are sorted by cell at the next rebuild
@@ -192,6 +196,20 @@ public:
         //- The search sorted by cell, each cell's particles in ascending
         //  origId (density re-initialisation)
         const linkedCellList& sortedSearch(const sphParticles& P);
+
+        //- The samplers' search: P's particles by cell of a lattice over
+        //  the mesh and their current positions (of all processors; the
+        //  cloud's own box is fixed at the start and would change the
+        //  cells, so the sums, once walls move or water splashes past it),
+        //  each cell's in origId order so that serial and parallel runs
+        //  sum alike. Built at the first use in time step timeIndex and
+        //  shared by every function object of it; collective when it builds.
+        const linkedCellList& sampleSearch
+        (
+            const sphParticles& P,
+            const scalar radius,
+            const label timeIndex
+        ) const;
 
         //- Neighbour-list builds since the start
         label nBuilds() const { return lists_->nBuilds(); }
