@@ -38,6 +38,7 @@ Usage
 #include "timeSelector.H"
 #include "sphCloud.H"
 #include "sphCloudFiles.H"
+#include "sphParticlesIO.H"
 
 int main(int argc, char *argv[])
 {
@@ -145,20 +146,8 @@ int main(int argc, char *argv[])
             }
             const cloud c(procMeshes[proci], cloudName);
             sphParticles P;
-            sphCloud::readCloud(c, P, fluidHeight, stepIndex);
-            const label n0 = all.size();
-            all.setSize(n0 + P.size());
-            forAll(P.x, i)
-            {
-                all.x[n0 + i] = P.x[i];
-                all.U[n0 + i] = P.U[i];
-                all.rho[n0 + i] = P.rho[i];
-                all.p[n0 + i] = P.p[i];
-                all.m[n0 + i] = P.m[i];
-                all.kind[n0 + i] = P.kind[i];
-                all.origId[n0 + i] = P.origId[i];
-                all.patch[n0 + i] = P.patch[i];
-            }
+            sphParticlesIO::read(c, P, fluidHeight, stepIndex);
+            all.append(P);
         }
 
         // The serial order, and no particle twice
@@ -179,7 +168,7 @@ int main(int argc, char *argv[])
         }
 
         const cloud out(mesh, cloudName);
-        sphCloud::writeCloud
+        sphParticlesIO::write
         (
             out, mesh, all, fluidHeight, stepIndex,
             runTime.writeFormat(), runTime.writeVersion(),

@@ -253,9 +253,7 @@ void Foam::sphCloud::rebuild()
         if (ratesCurrent_)
         {
             // An integrator that reuses the end-of-step rates keeps them
-            sphParticles::permute(rates_.dUdt, order);
-            sphParticles::permute(rates_.drhodt, order);
-            sphParticles::permute(rates_.xsph, order);
+            rates_.reorder(order);
         }
         reorderDue_ = false;
     }

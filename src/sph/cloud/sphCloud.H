@@ -288,31 +288,6 @@ public:
     //- Bytes per particle at the peak: a step plus a write
     static label peakBytesPerParticle();
 
-    //- Read the particles of cloud c at its time (with the initial fluid
-    //  height and step index of its cloudProperties); fatal when a field
-    //  is missing or of another size
-    static void readCloud
-    (
-        const cloud& c,
-        sphParticles& P,
-        scalar& fluidHeight,
-        label& stepIndex
-    );
-
-    //- Write the owned particles of P as cloud c at its time (crash-safe:
-    //  sphCloudFiles), each with its cell in mesh
-    static void writeCloud
-    (
-        const cloud& c,
-        const fvMesh& mesh,
-        const sphParticles& P,
-        const scalar fluidHeight,
-        const label stepIndex,
-        IOstream::streamFormat fmt,
-        IOstream::versionNumber ver,
-        IOstream::compressionType cmp
-    );
-
     //- Read or generate the cloud of the start time
     sphCloud(const fvMesh& mesh);
 

@@ -130,19 +130,25 @@ void Foam::vtpSeriesWriter::writePieces
             << "    <PPoints>" << nl
             << "      <PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>"
             << nl << "    </PPoints>" << nl
-            << "    <PPointData>" << nl
-            << "      <PDataArray type=\"Float64\" Name=\"U\""
-            << " NumberOfComponents=\"3\"/>" << nl;
-        for (const char* f : {"rho", "p"})
-        {
-            os  << "      <PDataArray type=\"Float64\" Name=\"" << f << "\"/>"
-                << nl;
-        }
-        for (const char* f : {"kind", "patch", "origId"})
-        {
-            os  << "      <PDataArray type=\"Int32\" Name=\"" << f << "\"/>"
-                << nl;
-        }
+            << "    <PPointData>" << nl;
+        const sphParticles none;
+        none.forAllFields
+        (
+            [&os](const sphFieldInfo& info, const auto& f)
+            {
+                typedef typename std::decay_t<decltype(f)>::value_type Type;
+                typedef vtpArrayKind<Type> vtp;
+                if (!info.has(sphField::vtp)) return;
+                os  << "      <PDataArray type=\"" << vtp::name
+                    << "\" Name=\"" << info.name << '"';
+                if (vtp::nComponents > 1)
+                {
+                    os  << " NumberOfComponents=\"" << vtp::nComponents
+                        << '"';
+                }
+                os  << "/>" << nl;
+            }
+        );
         os  << "    </PPointData>" << nl;
         for (label proci = 0; proci < nPieces; ++proci)
         {
@@ -180,13 +186,30 @@ void Foam::vtpSeriesWriter::write(const sphParticles& P) const
     auto poly = vtkSmartPointer<vtkPolyData>::New();
     poly->SetPoints(points);
     poly->SetVerts(verts);
+    // The fields of the list marked vtp, in list order
     vtkPointData* pd = poly->GetPointData();
-    pd->AddArray(makeArray<vtkDoubleArray>("U", SubList<vector>(P.U, n), 3));
-    pd->AddArray(makeArray<vtkDoubleArray>("rho", SubList<scalar>(P.rho, n), 1));
-    pd->AddArray(makeArray<vtkDoubleArray>("p", SubList<scalar>(P.p, n), 1));
-    pd->AddArray(makeArray<vtkIntArray>("kind", SubList<label>(P.kind, n), 1));
-    pd->AddArray(makeArray<vtkIntArray>("patch", SubList<label>(P.patch, n), 1));
-    pd->AddArray(makeArray<vtkIntArray>("origId", SubList<label>(P.origId, n), 1));
+    P.forAllFields
+    (
+        [pd, n](const sphFieldInfo& info, const auto& f)
+        {
+            typedef typename std::decay_t<decltype(f)>::value_type Type;
+            typedef vtpArrayKind<Type> vtp;
+            typedef std::conditional_t
+            <
+                vtp::isInt, vtkIntArray, vtkDoubleArray
+            > ArrayType;
+            if (info.has(sphField::vtp))
+            {
+                pd->AddArray
+                (
+                    makeArray<ArrayType>
+                    (
+                        info.name, SubList<Type>(f, n), vtp::nComponents
+                    )
+                );
+            }
+        }
+    );
 
     const word stem(cloudName_ + "_" + time_.timeName());
     const bool parallel = Pstream::parRun();

@@ -36,9 +36,22 @@ SourceFiles
 #include "Time.H"
 #include "sphParticles.H"
 #include "Tuple2.H"
+#include <type_traits>
 
 namespace Foam
 {
+
+//- How a per-particle field of element type Type is written to a .vtp:
+//  labels as Int32, the rest as Float64 components
+template<class Type>
+struct vtpArrayKind
+{
+    static constexpr bool isInt = std::is_same<Type, label>::value;
+    static constexpr int nComponents = pTraits<Type>::nComponents;
+    static constexpr label bytes = isInt ? sizeof(int) : sizeof(Type);
+    static constexpr const char* name = isInt ? "Int32" : "Float64";
+};
+
 
 class vtpSeriesWriter
 {
@@ -63,12 +76,15 @@ class vtpSeriesWriter
 public:
 
     //- Bytes per particle that a write holds on top of the particles:
-    //  the coordinates, six point-data arrays and one vertex cell (offset
-    //  and connectivity) per particle
+    //  the coordinates, the point-data arrays (the fields marked vtp) and
+    //  one vertex cell (offset and connectivity) per particle
     static constexpr label bytesPerParticle()
     {
-        return 2*sizeof(point) + 2*sizeof(scalar) + 3*sizeof(int)
+        #define SPH_VTP_BYTES(Type, member, file, uses)                       \
+            + (((uses) & sphField::vtp) ? vtpArrayKind<Type>::bytes : 0)
+        return sizeof(point) SPH_PARTICLE_FIELDS(SPH_VTP_BYTES)
             + 2*sizeof(long long);
+        #undef SPH_VTP_BYTES
     }
 
     vtpSeriesWriter(const Time& time, const word& cloudName);

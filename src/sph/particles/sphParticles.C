@@ -25,14 +25,7 @@ void Foam::sphParticles::clear()
 void Foam::sphParticles::setSize(const label n)
 {
     nGhosts = max(label(0), min(nGhosts, n - nOwned()));
-    x.setSize(n);
-    U.setSize(n);
-    rho.setSize(n);
-    p.setSize(n);
-    m.setSize(n);
-    kind.setSize(n);
-    origId.setSize(n);
-    patch.setSize(n);
+    forAllFields([n](const sphFieldInfo&, auto& f) { f.setSize(n); });
 }
 
 
@@ -47,28 +40,60 @@ Foam::label Foam::sphParticles::append
 )
 {
     const label i = size();
-    x.append(pos);
-    U.append(vel);
-    rho.append(density);
-    p.append(0);
-    m.append(mass);
-    kind.append(k);
-    origId.append(i);
-    patch.append(patchi);
+    forAllFields
+    (
+        [](const sphFieldInfo&, auto& f)
+        {
+            typedef typename std::decay_t<decltype(f)>::value_type Type;
+            f.append(pTraits<Type>::zero);
+        }
+    );
+    x[i] = pos;
+    U[i] = vel;
+    rho[i] = density;
+    m[i] = mass;
+    kind[i] = k;
+    origId[i] = i;
+    patch[i] = patchi;
     return i;
+}
+
+
+void Foam::sphParticles::append(const sphParticles& other)
+{
+    forAllFields
+    (
+        other,
+        [](const sphFieldInfo&, auto& f, const auto& from) { f.append(from); }
+    );
+}
+
+
+Foam::sphParticles Foam::sphParticles::subset(const labelUList& idx) const
+{
+    sphParticles s;
+    s.forAllFields
+    (
+        *this,
+        [&idx](const sphFieldInfo&, auto& f, const auto& from)
+        {
+            f.setSize(idx.size());
+            forAll(idx, k)
+            {
+                f[k] = from[idx[k]];
+            }
+        }
+    );
+    return s;
 }
 
 
 void Foam::sphParticles::reorder(const labelUList& order)
 {
-    permute(x, order);
-    permute(U, order);
-    permute(rho, order);
-    permute(p, order);
-    permute(m, order);
-    permute(kind, order);
-    permute(origId, order);
-    permute(patch, order);
+    forAllFields
+    (
+        [&order](const sphFieldInfo&, auto& f) { permute(f, order); }
+    );
 }
 
 

@@ -10,7 +10,23 @@ Class
 Description
     Per-particle state stored as flat arrays (structure of arrays): the
     pair loops stream through contiguous positions, velocities and densities.
-    Every field is permuted together by reorder().
+
+    The fields are listed once, in SPH_PARTICLE_FIELDS, as OpenFOAM's
+    parcels list theirs in one IO file. Every use is derived from that
+    list through forAllFields: the members, setSize, append, reorder, the
+    byte count, the particles in transit between processors
+    (sphParticlesPack: migration and ghosts), the cloud's files and restart
+    (sphParticlesIO, sphCloudFiles), the .vtp arrays (vtpSeriesWriter) and
+    sphReconstructPar. Adding a field is one line of the list; the unit
+    tests (Test-particles, Test-cloud) fill every listed field and check
+    that each use carries it.
+
+    Every field is restart state and travels whole with its particle (a
+    migrant or a ghost is the particle, not part of it). The uses column
+    says what else is done with it (sphField):
+    - positions: the positions, written with their cells (sphPositionsIO)
+      and as the .vtp points;
+    - vtp:       a point-data array of the .vtp files, in list order.
 
     Particle kinds: fluid, fixed wall, moving wall. Wall particles remember
     the mesh patch they were generated from (patch = -1 for fluid).
@@ -33,8 +49,47 @@ SourceFiles
 #include "pointField.H"
 #include "Enum.H"
 
+// The per-particle fields, one line each, in the order of the cloud's
+// files and of the .vtp arrays: FIELD(element type, member, file name, uses)
+#define SPH_PARTICLE_FIELDS(FIELD)                                            \
+    FIELD(point,  x,      "positions", sphField::positions)                   \
+    FIELD(vector, U,      "U",         sphField::vtp)                         \
+    FIELD(scalar, rho,    "rho",       sphField::vtp)                         \
+    FIELD(scalar, p,      "p",         sphField::vtp)                         \
+    FIELD(scalar, m,      "mass",      0)                                     \
+    FIELD(label,  kind,   "kind",      sphField::vtp)                         \
+    FIELD(label,  patch,  "patch",     sphField::vtp)                         \
+    FIELD(label,  origId, "origId",    sphField::vtp)
+
 namespace Foam
 {
+
+//- The array holding one per-particle field of element type Type
+template<class Type>
+struct sphParticleArray { typedef DynamicField<Type> type; };
+
+template<>
+struct sphParticleArray<label> { typedef DynamicList<label> type; };
+
+//- What is done with a per-particle field beyond restart and transfer
+namespace sphField
+{
+    //- The positions: written with their cells, the .vtp points
+    constexpr unsigned positions = 1;
+
+    //- A point-data array of the .vtp files
+    constexpr unsigned vtp = 2;
+}
+
+//- Name and uses of one field of a list of per-particle fields
+struct sphFieldInfo
+{
+    const char* name;
+    unsigned uses;
+
+    bool has(const unsigned use) const { return (uses & use) != 0; }
+};
+
 
 class sphParticles
 {
@@ -49,17 +104,64 @@ public:
 
     static const Enum<kindType> kindNames;
 
-    DynamicField<point> x;
-    DynamicField<vector> U;
-    DynamicField<scalar> rho;
-    DynamicField<scalar> p;
-    DynamicField<scalar> m;
-    DynamicList<label> kind;
-    DynamicList<label> origId;
-    DynamicList<label> patch;
+    #define SPH_PARTICLE_MEMBER(Type, member, file, uses)                     \
+        sphParticleArray<Type>::type member;
+    SPH_PARTICLE_FIELDS(SPH_PARTICLE_MEMBER)
+    #undef SPH_PARTICLE_MEMBER
 
     //- Ghosts at the end of the arrays (0 in a serial run)
     label nGhosts = 0;
+
+    //- Number of listed fields
+    static constexpr label nFields()
+    {
+        #define SPH_PARTICLE_COUNT(Type, member, file, uses) + 1
+        return 0 SPH_PARTICLE_FIELDS(SPH_PARTICLE_COUNT);
+        #undef SPH_PARTICLE_COUNT
+    }
+
+    //- Bytes of per-particle state held here
+    static constexpr label bytesPerParticle()
+    {
+        #define SPH_PARTICLE_BYTES(Type, member, file, uses)                  \
+            + label(sizeof(Type))
+        return 0 SPH_PARTICLE_FIELDS(SPH_PARTICLE_BYTES);
+        #undef SPH_PARTICLE_BYTES
+    }
+
+    //- Call visit(info, field) for every field, in list order
+    template<class Visitor>
+    void forAllFields(Visitor&& visit)
+    {
+        #define SPH_PARTICLE_VISIT(Type, member, file, uses)                  \
+            visit(sphFieldInfo{file, uses}, member);
+        SPH_PARTICLE_FIELDS(SPH_PARTICLE_VISIT)
+    }
+
+    template<class Visitor>
+    void forAllFields(Visitor&& visit) const
+    {
+        SPH_PARTICLE_FIELDS(SPH_PARTICLE_VISIT)
+        #undef SPH_PARTICLE_VISIT
+    }
+
+    //- Call visit(info, field, otherField) for every field of this and
+    //  the same field of other (sphParticles or another holder of the
+    //  same members, as sphParticlesPack)
+    template<class Other, class Visitor>
+    void forAllFields(Other& other, Visitor&& visit)
+    {
+        #define SPH_PARTICLE_VISIT2(Type, member, file, uses)                 \
+            visit(sphFieldInfo{file, uses}, member, other.member);
+        SPH_PARTICLE_FIELDS(SPH_PARTICLE_VISIT2)
+    }
+
+    template<class Other, class Visitor>
+    void forAllFields(Other& other, Visitor&& visit) const
+    {
+        SPH_PARTICLE_FIELDS(SPH_PARTICLE_VISIT2)
+        #undef SPH_PARTICLE_VISIT2
+    }
 
     label size() const { return x.size(); }
 
@@ -70,7 +172,8 @@ public:
 
     void setSize(const label n);
 
-    //- Append one particle, returns its index
+    //- Append one particle, returns its index; the fields not given are
+    //  zero, origId is the index
     label append
     (
         const point& pos,
@@ -80,6 +183,12 @@ public:
         const kindType k,
         const label patchi
     );
+
+    //- Append every particle of other (nGhosts unchanged)
+    void append(const sphParticles& other);
+
+    //- Copy of the particles idx (nGhosts 0)
+    sphParticles subset(const labelUList& idx) const;
 
     //- Permute every field: new[i] = old[order[i]]
     void reorder(const labelUList& order);
@@ -101,12 +210,6 @@ public:
     label count(const kindType k) const;
 
     bool isFluid(const label i) const { return kind[i] == FLUID; }
-
-    //- Bytes of per-particle state held here
-    static constexpr label bytesPerParticle()
-    {
-        return 2*sizeof(vector) + 3*sizeof(scalar) + 3*sizeof(label);
-    }
 };
 
 } // End namespace Foam

@@ -14,6 +14,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "sphDecomposition.H"
+#include "sphParticlesPack.H"
 #include "bitSet.H"
 #include "PstreamBuffers.H"
 #include "UIPstream.H"
@@ -25,84 +26,6 @@ Description
 namespace
 {
     using namespace Foam;
-
-    //- Particles in transit: every field, and the rates when they travel
-    struct particlePack
-    {
-        List<point> x;
-        List<vector> U;
-        List<scalar> rho, p, m;
-        labelList kind, origId, patch;
-        List<vector> dUdt, xsph;
-        List<scalar> drhodt;
-
-        particlePack
-        (
-            const sphParticles& P,
-            const sphRates& R,
-            const labelUList& idx,
-            const bool withRates
-        )
-        :
-            x(UIndirectList<point>(P.x, idx)),
-            U(UIndirectList<vector>(P.U, idx)),
-            rho(UIndirectList<scalar>(P.rho, idx)),
-            p(UIndirectList<scalar>(P.p, idx)),
-            m(UIndirectList<scalar>(P.m, idx)),
-            kind(UIndirectList<label>(P.kind, idx)),
-            origId(UIndirectList<label>(P.origId, idx)),
-            patch(UIndirectList<label>(P.patch, idx))
-        {
-            if (withRates)
-            {
-                dUdt = UIndirectList<vector>(R.dUdt, idx);
-                drhodt = UIndirectList<scalar>(R.drhodt, idx);
-                xsph = UIndirectList<vector>(R.xsph, idx);
-            }
-        }
-
-        explicit particlePack(Istream& is)
-        {
-            is >> x >> U >> rho >> p >> m >> kind >> origId >> patch
-               >> dUdt >> drhodt >> xsph;
-        }
-
-        void write(Ostream& os) const
-        {
-            os << x << U << rho << p << m << kind << origId << patch
-               << dUdt << drhodt << xsph;
-        }
-
-        //- Append to P (and to R, with the rates carried or zero)
-        void appendTo(sphParticles& P, sphRates& R) const
-        {
-            const label n0 = P.size();
-            const label n = x.size();
-            const label ghosts = P.nGhosts;
-            P.setSize(n0 + n);
-            P.nGhosts = ghosts;
-            R.setSize(n0 + n);
-            for (label k = 0; k < n; ++k)
-            {
-                const label i = n0 + k;
-                P.x[i] = x[k];
-                P.U[i] = U[k];
-                P.rho[i] = rho[k];
-                P.p[i] = p[k];
-                P.m[i] = m[k];
-                P.kind[i] = kind[k];
-                P.origId[i] = origId[k];
-                P.patch[i] = patch[k];
-            }
-            // The rates where they travelled (R.setSize zeroed the rest)
-            forAll(dUdt, k)
-            {
-                R.dUdt[n0 + k] = dUdt[k];
-                R.drhodt[n0 + k] = drhodt[k];
-                R.xsph[n0 + k] = xsph[k];
-            }
-        }
-    };
 
     //- Append the particles each other processor sent (in processor
     //  order) to P, and to R; the number from each
@@ -120,9 +43,9 @@ namespace
             if (proci != Pstream::myProcNo() && recvSizes[proci] > 0)
             {
                 UIPstream is(proci, pBufs);
-                const particlePack pack(is);
+                const sphParticlesPack pack(is);
                 pack.appendTo(P, R);
-                n[proci] = pack.x.size();
+                n[proci] = pack.size();
             }
         }
         return n;
@@ -270,7 +193,7 @@ void Foam::sphDecomposition::migrate
         if (leaving[proci].size())
         {
             UOPstream os(proci, pBufs);
-            particlePack(P, R, leaving[proci], withRates).write(os);
+            sphParticlesPack(P, R, leaving[proci], withRates).write(os);
         }
     }
     labelList recvSizes;
@@ -283,9 +206,7 @@ void Foam::sphDecomposition::migrate
     P.setSize(nKeep);
     if (withRates)
     {
-        sphParticles::permute(R.dUdt, keep);
-        sphParticles::permute(R.drhodt, keep);
-        sphParticles::permute(R.xsph, keep);
+        R.reorder(keep);
     }
     R.setSize(nKeep);
     P.nGhosts = 0;
@@ -313,7 +234,7 @@ void Foam::sphDecomposition::buildHalo(sphParticles& P, sphRates& R)
         if (sendIndex_[proci].size())
         {
             UOPstream os(proci, pBufs);
-            particlePack(P, R, sendIndex_[proci], false).write(os);
+            sphParticlesPack(P, R, sendIndex_[proci], false).write(os);
         }
     }
     labelList recvSizes;

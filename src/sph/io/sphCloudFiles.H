@@ -17,9 +17,11 @@ Description
                                   origProcId
         <time>/uniform/lagrangian/<cloud>/cloudProperties
 
-    Each file is written atomically (atomicWrite.H), and cloudProperties,
-    the completeness marker, is removed before the first file of a write
-    and written after the last. So the cloud is
+    (the particle files are the fields of sphParticles' list, positions
+    first, then origProcId). Each file is written atomically
+    (atomicWrite.H), and cloudProperties, the completeness marker, is
+    removed before the first file of a write and written after the last:
+    write() does both. So the cloud is
 
     - complete:   the marker and every field it lists are there;
     - incomplete: something of it is there but not all (the run died while
@@ -45,9 +47,14 @@ SourceFiles
 #include "fileName.H"
 #include "wordList.H"
 #include "instantList.H"
+#include "IOstream.H"
+#include <functional>
 
 namespace Foam
 {
+
+class cloud;
+class dictionary;
 
 class sphCloudFiles
 {
@@ -58,7 +65,8 @@ public:
 
     enum stateType { ABSENT, INCOMPLETE, COMPLETE };
 
-    //- Particle fields of a cloud, positions first
+    //- Particle files of a cloud: the fields of sphParticles' list,
+    //  positions first, then origProcId
     static const wordList fieldNames;
 
     //- Name of the completeness marker under uniform/lagrangian/<cloud>
@@ -95,6 +103,19 @@ public:
     //  (0, which may hold the initial fields) only the cloud's files are
     //  moved, to <cloud>.incomplete. Returns how many were moved.
     label setAsideIncomplete() const;
+
+    //- Write the cloud c at its time crash-safe: remove the marker, call
+    //  writeFiles (which writes the particle files, each atomically), then
+    //  write the marker: the entries of properties, the field list and
+    //  every processor's particle count nParticles. Collective.
+    void write
+    (
+        const cloud& c,
+        const label nParticles,
+        const dictionary& properties,
+        const IOstream::versionNumber ver,
+        const std::function<void()>& writeFiles
+    ) const;
 
     //- Fatal error when the cloud of timeName cannot be restarted from:
     //  incomplete, or absent while other times hold a cloud. Returns true

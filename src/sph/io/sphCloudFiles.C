@@ -6,17 +6,34 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "sphCloudFiles.H"
+#include "sphParticles.H"
+#include "atomicWrite.H"
 #include "Time.H"
 #include "IFstream.H"
-#include "dictionary.H"
+#include "IOdictionary.H"
 #include "cloud.H"
 #include "OSspecific.H"
 
-const Foam::wordList Foam::sphCloudFiles::fieldNames
-({
-    "positions", "U", "rho", "p", "mass", "kind", "patch", "origId",
-    "origProcId"
-});
+namespace
+{
+    Foam::wordList particleFileNames()
+    {
+        using namespace Foam;
+        DynamicList<word> names;
+        const sphParticles none;
+        none.forAllFields
+        (
+            [&names](const sphFieldInfo& f, const auto&)
+            {
+                names.append(f.name);
+            }
+        );
+        names.append("origProcId");
+        return wordList(std::move(names));
+    }
+}
+
+const Foam::wordList Foam::sphCloudFiles::fieldNames(particleFileNames());
 
 const Foam::word Foam::sphCloudFiles::markerName("cloudProperties");
 
@@ -223,6 +240,57 @@ Foam::label Foam::sphCloudFiles::setAsideIncomplete() const
         ++moved;
     }
     return moved;
+}
+
+
+void Foam::sphCloudFiles::write
+(
+    const cloud& c,
+    const label nParticles,
+    const dictionary& properties,
+    const IOstream::versionNumber ver,
+    const std::function<void()>& writeFiles
+) const
+{
+    const Time& runTime = c.time();
+
+    // The marker goes first and comes back last: a cloud rewritten in part
+    // is never taken for a complete one
+    const fileName marker(markerPath(runTime.timeName()));
+    if (isFile(marker, false) && !rm(marker))
+    {
+        FatalErrorInFunction
+            << "Cannot remove " << marker << " before rewriting the cloud"
+            << exit(FatalError);
+    }
+
+    writeFiles();
+
+    // Positions format, read by Cloud<passiveParticle> and ParaView; the
+    // completeness marker
+    IOdictionary props
+    (
+        IOobject
+        (
+            markerName, runTime.timeName(),
+            "uniform"/cloud::prefix/c.name(), c.db(),
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        ),
+        properties
+    );
+    props.add("fields", fieldNames);
+    // Every processor's count, as Cloud::writeCloudUniformProperties
+    labelList counts(Pstream::nProcs(), 0);
+    counts[Pstream::myProcNo()] = nParticles;
+    Pstream::gatherList(counts);
+    Pstream::scatterList(counts);
+    forAll(counts, proci)
+    {
+        props.subDictOrAdd("processor" + Foam::name(proci))
+            .add("particleCount", counts[proci]);
+    }
+    props.add("nProcs", Pstream::nProcs());
+    sphIO::writeAtomic(props, IOstream::ASCII, ver, IOstream::UNCOMPRESSED);
 }
 
 
