@@ -14,14 +14,19 @@ Description
     - the memory guard's particle-count estimate against the generated
       counts;
     - write, then read back into a new cloud: every field bit-identical
-      (binary format), i.e. the restart reads the cloud exactly.
+      (binary format), i.e. the restart reads the cloud exactly;
+    - every field of the list (sphFieldPattern.H), each with its own
+      pattern, written and read back bit for bit, the cloud complete.
 
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "sphCloud.H"
+#include "sphCloudFiles.H"
+#include "sphParticlesIO.H"
 #include "particleGenerator.H"
 #include "sphTest.H"
+#include "sphFieldPattern.H"
 #include <cstring>
 
 template<class ListType>
@@ -109,14 +114,40 @@ int main(int argc, char *argv[])
     {
         sphCloud cloud(mesh);
         const sphParticles& second = cloud.particles();
-        SPH_CHECK(sameBits(first.x, second.x));
-        SPH_CHECK(sameBits(first.U, second.U));
-        SPH_CHECK(sameBits(first.rho, second.rho));
-        SPH_CHECK(sameBits(first.m, second.m));
-        SPH_CHECK(sameBits(first.kind, second.kind));
-        SPH_CHECK(sameBits(first.patch, second.patch));
-        SPH_CHECK(sameBits(first.origId, second.origId));
-        SPH_CHECK(sameBits(first.p, second.p));
+        first.forAllFields
+        (
+            second,
+            [](const sphFieldInfo& info, const auto& a, const auto& b)
+            {
+                sphFieldPattern::check(sameBits(a, b), info.name, "restart");
+            }
+        );
+    }
+
+    // Every listed field, each with its own pattern, written (binary) and
+    // read back bit for bit; every file the marker lists is there
+    {
+        const label n = 40;
+        sphParticles P;
+        sphFieldPattern::fill(P, n);
+        const cloud c(mesh, "fieldList");
+        sphParticlesIO::write
+        (
+            c, mesh, P, 0.25, 7, IOstream::BINARY, runTime.writeVersion(),
+            IOstream::UNCOMPRESSED
+        );
+        wordList missing;
+        const sphCloudFiles files(runTime.path(), c.name());
+        SPH_CHECK
+        (
+            files.state(runTime.timeName(), missing) == sphCloudFiles::COMPLETE
+        );
+        sphParticles Q;
+        scalar fluidHeight = 0;
+        label stepIndex = 0;
+        sphParticlesIO::read(c, Q, fluidHeight, stepIndex);
+        SPH_CHECK(fluidHeight == 0.25 && stepIndex == 7);
+        sphFieldPattern::checkFrom(Q, identity(n), "write and read");
     }
 
     return sphTest::summary("Test-cloud");
