@@ -26,7 +26,9 @@ Description
     says what else is done with it (sphField):
     - positions: the positions, written with their cells (sphPositionsIO)
       and as the .vtp points;
-    - vtp:       a point-data array of the .vtp files, in list order.
+    - vtp:       a point-data array of the .vtp files, in list order;
+    - refresh:   sent to the ghosts at every refresh (sphDecomposition),
+                 packed as scalars, refreshWidth() per particle.
 
     Particle kinds: fluid, fixed wall, moving wall. Wall particles remember
     the mesh patch they were generated from (patch = -1 for fluid).
@@ -52,9 +54,9 @@ SourceFiles
 // The per-particle fields, one line each, in the order of the cloud's
 // files and of the .vtp arrays: FIELD(element type, member, file name, uses)
 #define SPH_PARTICLE_FIELDS(FIELD)                                            \
-    FIELD(point,  x,      "positions", sphField::positions)                   \
-    FIELD(vector, U,      "U",         sphField::vtp)                         \
-    FIELD(scalar, rho,    "rho",       sphField::vtp)                         \
+    FIELD(point,  x,      "positions", sphField::positions | sphField::refresh)\
+    FIELD(vector, U,      "U",         sphField::vtp | sphField::refresh)     \
+    FIELD(scalar, rho,    "rho",       sphField::vtp | sphField::refresh)     \
     FIELD(scalar, p,      "p",         sphField::vtp)                         \
     FIELD(scalar, m,      "mass",      0)                                     \
     FIELD(label,  kind,   "kind",      sphField::vtp)                         \
@@ -79,6 +81,10 @@ namespace sphField
 
     //- A point-data array of the .vtp files
     constexpr unsigned vtp = 2;
+
+    //- Sent to the ghosts again at every refresh, between rebuilds (the
+    //  state a stage changes; the rest is fixed or recomputed from it)
+    constexpr unsigned refresh = 4;
 }
 
 //- Name and uses of one field of a list of per-particle fields
@@ -127,6 +133,15 @@ public:
             + label(sizeof(Type))
         return 0 SPH_PARTICLE_FIELDS(SPH_PARTICLE_BYTES);
         #undef SPH_PARTICLE_BYTES
+    }
+
+    //- Scalars per particle of the fields marked refresh
+    static constexpr label refreshWidth()
+    {
+        #define SPH_PARTICLE_WIDTH(Type, member, file, uses)                  \
+            + (((uses) & sphField::refresh) ? pTraits<Type>::nComponents : 0)
+        return 0 SPH_PARTICLE_FIELDS(SPH_PARTICLE_WIDTH);
+        #undef SPH_PARTICLE_WIDTH
     }
 
     //- Call visit(info, field) for every field, in list order
@@ -189,6 +204,12 @@ public:
 
     //- Copy of the particles idx (nGhosts 0)
     sphParticles subset(const labelUList& idx) const;
+
+    //- The fields marked refresh of particle i, b[0, refreshWidth())
+    void packRefresh(const label i, scalar* b) const;
+
+    //- Set the fields marked refresh of particle i from b
+    void unpackRefresh(const label i, const scalar* b);
 
     //- Permute every field: new[i] = old[order[i]]
     void reorder(const labelUList& order);

@@ -299,8 +299,9 @@ void Foam::sphDecomposition::refresh(sphParticles& P) const
 {
     // Point to point with the sizes known (the send lists and the counts
     // received are fixed between rebuilds): no all-to-all of the sizes,
-    // which PstreamBuffers would do twice a step. x, U, rho: 7 scalars each
-    constexpr label width = 7;
+    // which PstreamBuffers would do twice a step. The fields marked refresh
+    // (x, U, rho: 7 scalars each)
+    constexpr label width = sphParticles::refreshWidth();
     const label me = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
     List<scalarList> recv(nProcs), send(nProcs);
@@ -326,12 +327,7 @@ void Foam::sphDecomposition::refresh(sphParticles& P) const
         buf.setSize(width*idx.size());
         forAll(idx, k)
         {
-            scalar* b = buf.begin() + width*k;
-            const point& x = P.x[idx[k]];
-            const vector& U = P.U[idx[k]];
-            b[0] = x.x(); b[1] = x.y(); b[2] = x.z();
-            b[3] = U.x(); b[4] = U.y(); b[5] = U.z();
-            b[6] = P.rho[idx[k]];
+            P.packRefresh(idx[k], buf.begin() + width*k);
         }
         UOPstream::write
         (
@@ -347,10 +343,7 @@ void Foam::sphDecomposition::refresh(sphParticles& P) const
         const scalarList& buf = recv[proci];
         for (label k = 0; k < buf.size()/width; ++k)
         {
-            const scalar* b = buf.cbegin() + width*k;
-            P.x[start + k] = point(b[0], b[1], b[2]);
-            P.U[start + k] = vector(b[3], b[4], b[5]);
-            P.rho[start + k] = b[6];
+            P.unpackRefresh(start + k, buf.cbegin() + width*k);
         }
         start += buf.size()/width;
     }

@@ -11,8 +11,9 @@ Description
 
     The field list (SPH_PARTICLE_FIELDS, SPH_RATE_FIELDS): every listed
     field, filled with a distinct pattern (sphFieldPattern.H), is carried
-    by setSize, append, subset, reorder, the rates' reorder, and the
-    migration's and ghosts' pack written to a binary stream and read back;
+    by setSize, append, subset, reorder, the rates' reorder, the
+    migration's and ghosts' pack written to a binary stream and read back,
+    and the ghosts' refresh (the fields marked refresh, the rest kept);
     every member is in the list (the class holds nothing else), the byte
     counts and the cloud's file names are the list's. Test-cloud checks the
     write and read back of every field.
@@ -159,6 +160,41 @@ namespace
         }
     }
 
+    // The ghosts' refresh: the fields marked refresh are sent, the rest
+    // kept (a ghost's kind, mass, ... are fixed between rebuilds)
+    void checkRefresh()
+    {
+        const label n = 4;
+        sphParticles P;
+        fill(P, n);
+        const labelList reversed({3, 2, 1, 0});
+        sphParticles Q(P.subset(reversed));
+        List<scalar> buf(sphParticles::refreshWidth());
+        for (label i = 0; i < n; ++i)
+        {
+            P.packRefresh(i, buf.begin());
+            Q.unpackRefresh(i, buf.cbegin());
+        }
+        label k = 0, width = 0;
+        Q.forAllFields
+        (
+            [&](const sphFieldInfo& info, const auto& f)
+            {
+                typedef elementType<decltype(f)> Type;
+                const bool sent = info.has(sphField::refresh);
+                bool ok = true;
+                forAll(f, i)
+                {
+                    ok = ok && f[i] == value<Type>(k, sent ? i : reversed[i]);
+                }
+                check(ok, info.name, "refresh");
+                if (sent) width += pTraits<Type>::nComponents;
+                ++k;
+            }
+        );
+        SPH_CHECK(width == sphParticles::refreshWidth());
+    }
+
     // The class holds nothing but the list, and the counts are the list's
     void checkBytesAndNames()
     {
@@ -216,6 +252,7 @@ int main()
 {
     checkAppendAndReorder();
     checkFieldList();
+    checkRefresh();
     checkBytesAndNames();
 
     return sphTest::summary("Test-particles");
