@@ -29,7 +29,8 @@ Description
 #define SPH_RATE_FIELDS(FIELD)                                                \
     FIELD(vector, dUdt)                                                       \
     FIELD(scalar, drhodt)                                                     \
-    FIELD(vector, xsph)
+    FIELD(vector, xsph)                                                       \
+    /* end of the list: a new rate is one more line above */
 
 namespace Foam
 {

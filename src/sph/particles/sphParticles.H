@@ -61,7 +61,8 @@ SourceFiles
     FIELD(scalar, m,      "mass",      0)                                     \
     FIELD(label,  kind,   "kind",      sphField::vtp)                         \
     FIELD(label,  patch,  "patch",     sphField::vtp)                         \
-    FIELD(label,  origId, "origId",    sphField::vtp)
+    FIELD(label,  origId, "origId",    sphField::vtp)                         \
+    /* end of the list: a new field is one more line above */
 
 namespace Foam
 {
