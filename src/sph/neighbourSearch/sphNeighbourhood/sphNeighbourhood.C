@@ -129,9 +129,7 @@ void Foam::sphNeighbourhood::rebuild
         if (withRates)
         {
             // An integrator that reuses the end-of-step rates keeps them
-            sphParticles::permute(R.dUdt, order);
-            sphParticles::permute(R.drhodt, order);
-            sphParticles::permute(R.xsph, order);
+            R.reorder(order);
         }
         sortDue_ = false;
     }
