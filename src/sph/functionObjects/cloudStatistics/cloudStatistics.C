@@ -111,11 +111,8 @@ Foam::label Foam::functionObjects::cloudStatistics::countOutsideCells
             candidates.append(P.x[i]);
         }
     }
-    if (!Pstream::parRun())
-    {
-        return candidates.size();
-    }
     // Every processor tests every candidate; one reduction of the flags
+    // (in serial the candidates are this processor's own, none found)
     List<pointField> all(Pstream::nProcs());
     all[Pstream::myProcNo()] = candidates;
     Pstream::gatherList(all);
