@@ -11,9 +11,8 @@ def _uncommented(f):
 
 def read_columns(path):
     """{column name: [float, ...]} of a CSV of numbers"""
-    with open(path) as f:
-        rows = [r for r in csv.reader(_uncommented(f))]
-    head, data = rows[0], [list(map(float, r)) for r in rows[1:] if r]
+    head, rows = read_rows(path)
+    data = [list(map(float, r)) for r in rows]
     return {h: [r[i] for r in data] for i, h in enumerate(head)}
 
 

@@ -8,7 +8,8 @@ import sys
 from . import foamcase
 
 
-def _pyplot():
+def pyplot():
+    """matplotlib's pyplot on the headless Agg back end"""
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
@@ -20,7 +21,7 @@ def cloud_snapshots(case, cloud, times, output, vectors=False, vmax=None, dpi=11
     fluid particles coloured by |U|, wall particles grey, from the .vtp
     series VTK/<cloud>.pvd; exits naming the .pvd when there is none"""
     import numpy as np
-    plt = _pyplot()
+    plt = pyplot()
     pvd = os.path.join(case, "VTK", cloud + ".pvd")
     if not os.path.isfile(pvd):
         sys.exit(f"sphCloudSnapshots: no {pvd}")
@@ -79,7 +80,7 @@ def free_surfaces(specs, times, output):
     """Cases CASE:FIELD on one mesh, one row each, one column per time:
     where the field exceeds 0.5 shaded, its 0.5 contour in the case's
     colour, the other cases' 0.5 contours dashed"""
-    plt = _pyplot()
+    plt = pyplot()
     import matplotlib.tri as mtri
 
     colours = ['tab:blue', 'tab:red', 'tab:green', 'tab:orange']

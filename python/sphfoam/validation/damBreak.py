@@ -5,7 +5,7 @@ A run is a damBreakGauges CSV (columns t, T, Z_a, H_2a); its figures are the
 RMS deviations from Martin & Moyce over T <= tmax, the run interpolated
 linearly at the experimental times, no time shift."""
 
-from .. import csvio, experiments
+from .. import csvio, experiments, pictures
 from ..series import rms_deviation
 
 
@@ -36,9 +36,7 @@ def compare(specs, v, tmax):
 
 def plot(runs, v, output):
     """The runs' front and height beside the experiments, written to output"""
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
+    plt = pictures.pyplot()
     mmZ, mmH = martin_moyce(v)
     ko = experiments.koshizuka_oka_front(v)
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.5))

@@ -51,8 +51,8 @@ import math
 import os
 import sys
 
-from .. import experiments, foamcase
-from ..series import (NAN, arrival, impact, interp, moving_average, rms, sample_std,
+from .. import experiments, foamcase, pictures
+from ..series import (NAN, arrival, impact, moving_average, rms_deviation, sample_std,
                       touch, window_mean)
 
 THRESHOLD = 0.1             # impact: p/(rho g H) above this ...
@@ -166,12 +166,8 @@ def height_figures(f, hn, zH, own, warn=None):
                   'of a dry gauge' % (warn, k), file=sys.stderr)
         for key, dt, tmax in (('rms' + k, 0.0, math.inf), ('rms%sOwn' % k, own, math.inf),
                               ('rms%sSurge' % k, 0.0, WINDOW[1])):
-            f[key] = NAN
-            if math.isnan(dt):
-                continue
-            d = [interp(t + dt, sT, sH) - h for t, h in zip(*zH[k])
-                 if 0 <= t + dt and t <= tmax and interp(t + dt, sT, sH) is not None]
-            f[key] = rms(d)
+            f[key] = NAN if math.isnan(dt) else \
+                rms_deviation(sT, sH, *zH[k], tmax=tmax, shift=dt, tmin=0.0)
     return f
 
 
@@ -272,9 +268,7 @@ def write_csv(path, results, H, g, rho, shift):
 
 
 def plot(exp, series, tref, output):
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
+    plt = pictures.pyplot()
     fig, (ax1, ax2, ax3) = plt.subplots(3, 1, figsize=(9, 11))
     ax1.plot(exp.bT, exp.bP, 'ks', mfc='none', ms=4, label='Buchner 2002 P1')
     ax1.plot(exp.zT, exp.zP, 'k^', mfc='none', ms=3, label='Zhou et al. 1999 P2 (aligned)')
