@@ -67,10 +67,6 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     ),
     kernel_(readResolution()),
     neighbourhood_(mesh, dict_, counters_),
-    neighbourSkin_
-    (
-        sphCheck::inRange<scalar>(dict_, "neighbourSkin", 0, 2, 0.3)
-    ),
     check_(dict_),
     timeStep_(dict_),
     ratesCurrent_(false),
@@ -97,7 +93,7 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     rates_.setSize(particles_.size());
     neighbourhood_.setGrid
     (
-        particles_, interaction_->radius(), neighbourSkin_, params_.h
+        particles_, interaction_->radius(), params_.h
     );
     vtp_.reset(new vtpSeriesWriter(mesh.time(), name()));
     writeSettings();

@@ -157,10 +157,6 @@ class sphCloud
         sphRunCounters counters_;
         sphNeighbourhood neighbourhood_;
 
-        //- Skin of the neighbour lists / h: the lists' and the memory
-        //  guard's (sphCloudMemory.C)
-        const scalar neighbourSkin_;
-
         sphDivergenceCheck check_;
         sphTimeStepControl timeStep_;
 

@@ -90,7 +90,7 @@ Foam::scalar Foam::sphCloud::neighbourEntries() const
     // bulk, at the initial spacing (a wall particle lists its fluid
     // neighbours only: at most about half as many)
     const scalar reach =
-        (kernel_->radius() + neighbourSkin_*params_.h)/params_.dx;
+        (kernel_->radius() + neighbourhood_.skinRatio()*params_.h)/params_.dx;
     const scalar pi = constant::mathematical::pi;
     return params_.nDim == 3 ? 4*pi/3*pow3(reach) : pi*sqr(reach);
 }

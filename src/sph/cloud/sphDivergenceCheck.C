@@ -9,6 +9,7 @@ License
 #include "sphCloud.H"
 #include "sphCheck.H"
 #include "Time.H"
+#include "vector2D.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -143,8 +144,10 @@ void Foam::sphDivergenceCheck::check(const sphCloud& cloud) const
         P, params.rho0, maxDensityVariation_, domain_, params.g
     );
     // Of all processors (the survey is of the owned particles)
-    reduce(s.maxSpeed, maxOp<scalar>());
-    reduce(s.maxDensityDeviation, maxOp<scalar>());
+    vector2D maxima(s.maxSpeed, s.maxDensityDeviation);
+    reduce(maxima, maxOp<vector2D>());
+    s.maxSpeed = maxima.x();
+    s.maxDensityDeviation = maxima.y();
 
     // The first failure in order of severity, and its particle
     word failure;

@@ -83,7 +83,8 @@ void Foam::sphRunCounters::writeSummary
 {
     // A particle-step is one force evaluation of one particle: an
     // integrator that evaluates twice per time step counts two
-    const scalar np = cloud.nParticlesGlobal();
+    const label nGlobal = cloud.nParticlesGlobal();
+    const scalar np = nGlobal;
     Info<< nl << "End: " << nSteps_ << " steps, "
         << cpuTime << " s CPU, time loop " << loopTime
         << " s wall, " << nEvaluations_ << " force evaluations, "
@@ -102,7 +103,7 @@ void Foam::sphRunCounters::writeSummary
             << decomp->nMigrated() << " particle migrations, "
             << returnReduce(cloud.particles().nGhosts, sumOp<label>())
             << " ghosts held (all processors) for "
-            << cloud.nParticlesGlobal() << " particles" << endl;
+            << nGlobal << " particles" << endl;
         writeBalance();
     }
     else

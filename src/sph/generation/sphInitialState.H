@@ -84,10 +84,6 @@ public:
 
         //- Generated: the hydrostatic density under gravity g
         void hydrostatic(const vector& g, const equationOfState& eos);
-
-    // Access
-
-        bool restart() const { return restart_; }
 };
 
 } // End namespace Foam

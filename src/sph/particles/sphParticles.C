@@ -88,39 +88,6 @@ Foam::sphParticles Foam::sphParticles::subset(const labelUList& idx) const
 }
 
 
-void Foam::sphParticles::packRefresh(const label i, scalar* b) const
-{
-    forAllFields
-    (
-        [i, &b](const sphFieldInfo& info, const auto& f)
-        {
-            typedef typename std::decay_t<decltype(f)>::value_type Type;
-            if (!info.has(sphField::refresh)) return;
-            for (direction c = 0; c < pTraits<Type>::nComponents; ++c)
-            {
-                *b++ = component(f[i], c);
-            }
-        }
-    );
-}
-
-
-void Foam::sphParticles::unpackRefresh(const label i, const scalar* b)
-{
-    forAllFields
-    (
-        [i, &b](const sphFieldInfo& info, auto& f)
-        {
-            typedef typename std::decay_t<decltype(f)>::value_type Type;
-            typedef typename pTraits<Type>::cmptType cmptType;
-            if (!info.has(sphField::refresh)) return;
-            for (direction c = 0; c < pTraits<Type>::nComponents; ++c)
-            {
-                setComponent(f[i], c) = static_cast<cmptType>(*b++);
-            }
-        }
-    );
-}
 
 
 void Foam::sphParticles::reorder(const labelUList& order)

@@ -207,10 +207,10 @@ public:
     sphParticles subset(const labelUList& idx) const;
 
     //- The fields marked refresh of particle i, b[0, refreshWidth())
-    void packRefresh(const label i, scalar* b) const;
+    inline void packRefresh(const label i, scalar* b) const;
 
     //- Set the fields marked refresh of particle i from b
-    void unpackRefresh(const label i, const scalar* b);
+    inline void unpackRefresh(const label i, const scalar* b);
 
     //- Permute every field: new[i] = old[order[i]]
     void reorder(const labelUList& order);
@@ -235,5 +235,43 @@ public:
 };
 
 } // End namespace Foam
+
+
+// Inline: called per ghost at every refresh, the field branches fold away
+
+inline void Foam::sphParticles::packRefresh(const label i, scalar* b) const
+{
+    forAllFields
+    (
+        [i, &b](const sphFieldInfo& info, const auto& f)
+        {
+            typedef typename std::decay_t<decltype(f)>::value_type Type;
+            if (!info.has(sphField::refresh)) return;
+            for (direction c = 0; c < pTraits<Type>::nComponents; ++c)
+            {
+                *b++ = component(f[i], c);
+            }
+        }
+    );
+}
+
+
+inline void Foam::sphParticles::unpackRefresh(const label i, const scalar* b)
+{
+    forAllFields
+    (
+        [i, &b](const sphFieldInfo& info, auto& f)
+        {
+            typedef typename std::decay_t<decltype(f)>::value_type Type;
+            typedef typename pTraits<Type>::cmptType cmptType;
+            if (!info.has(sphField::refresh)) return;
+            for (direction c = 0; c < pTraits<Type>::nComponents; ++c)
+            {
+                setComponent(f[i], c) = static_cast<cmptType>(*b++);
+            }
+        }
+    );
+}
+
 
 #endif

@@ -138,7 +138,7 @@ void Foam::sphParticlesIO::read
                     return;
                 }
             }
-            const IOField<Type> read(readField<Type>(c, info.name));
+            IOField<Type> read(readField<Type>(c, info.name));
             if (read.size() != n)
             {
                 FatalErrorInFunction
@@ -147,7 +147,7 @@ void Foam::sphParticlesIO::read
                     << " differs in size (" << read.size()
                     << ") from positions (" << n << ")" << exit(FatalError);
             }
-            f = read;
+            f.transfer(read);
         }
     );
 

@@ -41,8 +41,8 @@ Foam::sphParticlesPack::sphParticlesPack(Istream& is)
     auto read = [&is](auto& f)
     {
         typedef typename std::decay_t<decltype(f)>::value_type Type;
-        const List<Type> l(is);
-        f = l;
+        List<Type> l(is);
+        f.transfer(l);
     };
     particles.forAllFields([&read](const sphFieldInfo&, auto& f) { read(f); });
     rates.forAllFields(read);

@@ -111,17 +111,26 @@ Foam::label Foam::functionObjects::cloudStatistics::countOutsideCells
             candidates.append(P.x[i]);
         }
     }
-    // Every processor tests every candidate; one reduction of the flags
-    // (in serial the candidates are this processor's own, none found)
+    // Every processor tests the other processors' candidates (its own
+    // failed above); one reduction of the flags
     List<pointField> all(Pstream::nProcs());
     all[Pstream::myProcNo()] = candidates;
     Pstream::gatherList(all);
     Pstream::scatterList(all);
     const pointField pts(ListListOps::combine<pointField>(all, accessOp<pointField>()));
+    label ownStart = 0;
+    for (label proci = 0; proci < Pstream::myProcNo(); ++proci)
+    {
+        ownStart += all[proci].size();
+    }
+    const label ownEnd = ownStart + candidates.size();
     labelList found(pts.size(), 0);
     forAll(pts, k)
     {
-        found[k] = mesh_.findCell(pts[k]) >= 0;
+        if (k < ownStart || k >= ownEnd)
+        {
+            found[k] = mesh_.findCell(pts[k]) >= 0;
+        }
     }
     Pstream::listCombineGather(found, maxEqOp<label>());
     Pstream::listCombineScatter(found);

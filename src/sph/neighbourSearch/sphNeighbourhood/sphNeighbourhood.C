@@ -26,7 +26,10 @@ Foam::sphNeighbourhood::sphNeighbourhood
     (
         sphCheck::inRange<label>(dict, "reorderInterval", 1, 100000, 20)
     ),
-    skinRatio_(0),
+    skinRatio_
+    (
+        sphCheck::inRange<scalar>(dict, "neighbourSkin", 0, 2, 0.3)
+    ),
     sortDue_(false),
     midStep_(false),
     counters_(counters)
@@ -43,12 +46,9 @@ void Foam::sphNeighbourhood::setGrid
 (
     const sphParticles& P,
     const scalar radius,
-    const scalar skinRatio,
     const scalar h
 )
 {
-    skinRatio_ = skinRatio;
-
     // Grid over the mesh and the wall layers behind it, of all processors:
     // one lattice, so that serial and parallel runs sweep alike
     boundBox bb(mesh_.points(), true);
@@ -57,7 +57,7 @@ void Foam::sphNeighbourhood::setGrid
     search_.reset(new linkedCellList(bb, radius, mesh_.solutionD()));
     lists_.reset
     (
-        new neighbourList(bb, radius, skinRatio*h, mesh_.solutionD())
+        new neighbourList(bb, radius, skinRatio_*h, mesh_.solutionD())
     );
     if (Pstream::parRun())
     {
@@ -66,7 +66,7 @@ void Foam::sphNeighbourhood::setGrid
         (
             new sphDecomposition
             (
-                mesh_, dict_, bb, radius + skinRatio*h, mesh_.solutionD()
+                mesh_, dict_, bb, radius + skinRatio_*h, mesh_.solutionD()
             )
         );
         decomp_->decompose(P);

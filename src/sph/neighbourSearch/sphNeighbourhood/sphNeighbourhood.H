@@ -30,8 +30,8 @@ Description
 Usage
     \verbatim
         reorderInterval  20;   // steps between sorts by cell, 1 to 100000
+        neighbourSkin    0.3;  // Verlet skin of the lists, times h, 0 to 2
     \endverbatim
-    The skin (neighbourSkin, times h) is read by sphCloud.
 
 SourceFiles
     sphNeighbourhood.C
@@ -66,8 +66,8 @@ class sphNeighbourhood
         //- Steps between sorts by cell
         const label reorderInterval_;
 
-        //- Skin of the lists / h (the messages)
-        scalar skinRatio_;
+        //- Skin of the lists / h
+        const scalar skinRatio_;
 
     // The search
 
@@ -94,7 +94,7 @@ class sphNeighbourhood
 
 public:
 
-    //- Read reorderInterval; the grid comes with setGrid
+    //- Read reorderInterval and neighbourSkin; the grid comes with setGrid
     sphNeighbourhood
     (
         const fvMesh& mesh,
@@ -107,13 +107,12 @@ public:
     // Setting up
 
         //- The grid over the mesh and P's particles, for pairs within
-        //  radius plus skinRatio h; in parallel, the decomposition, which
+        //  radius plus the skin; in parallel, the decomposition, which
         //  deals P's particles to their owners at the first rebuild
         void setGrid
         (
             const sphParticles& P,
             const scalar radius,
-            const scalar skinRatio,
             const scalar h
         );
 
@@ -210,6 +209,9 @@ public:
             const scalar radius,
             const label timeIndex
         ) const;
+
+        //- Skin of the lists / h (neighbourSkin)
+        scalar skinRatio() const { return skinRatio_; }
 
         //- Neighbour-list builds since the start
         label nBuilds() const { return lists_->nBuilds(); }

@@ -8,6 +8,7 @@ License
 #include "sphTimeStepControl.H"
 #include "sphCheck.H"
 #include "PstreamReduceOps.H"
+#include "FixedList.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -60,12 +61,22 @@ Foam::Pair<Foam::scalar> Foam::sphTimeStepControl::limits
             u2Max = max(u2Max, u2);
         }
     }
-    vector maxima(rhoMax, f2Max, u2Max);
-    reduce(maxima, maxOp<vector>());
-    rhoMax = maxima.x();
-    f2Max = maxima.y();
-    u2Max = maxima.z();
-    uMaxAll_ = Foam::sqrt(returnReduce(u2All, maxOp<scalar>()));
+    // One reduction of the four maxima (a maximum is exact in any order)
+    typedef FixedList<scalar, 4> maxima;
+    maxima m({rhoMax, f2Max, u2Max, u2All});
+    reduce
+    (
+        m,
+        [](maxima a, const maxima& b)
+        {
+            forAll(a, k) { a[k] = max(a[k], b[k]); }
+            return a;
+        }
+    );
+    rhoMax = m[0];
+    f2Max = m[1];
+    u2Max = m[2];
+    uMaxAll_ = Foam::sqrt(m[3]);
     aMaxAll_ = Foam::sqrt(f2Max);
 
     maxMachRun_ = max(maxMachRun_, Foam::sqrt(u2Max)/params.c0);
