@@ -16,10 +16,13 @@ def pyplot():
     return plt
 
 
-def cloud_snapshots(case, cloud, times, output, vectors=False, vmax=None, dpi=110):
+def cloud_snapshots(case, cloud, times, output, vectors=False, vmax=None, dpi=110,
+                    ymax=None, size=None):
     """One panel per time (the written time nearest to each asked for):
     fluid particles coloured by |U|, wall particles grey, from the .vtp
-    series VTK/<cloud>.pvd; exits naming the .pvd when there is none"""
+    series VTK/<cloud>.pvd; exits naming the .pvd when there is none.
+    ymax: top of the frame (default a little above the highest fluid
+    particle); size: marker area in points^2 (default from the count)"""
     import numpy as np
     plt = pyplot()
     pvd = os.path.join(case, "VTK", cloud + ".pvd")
@@ -41,6 +44,8 @@ def cloud_snapshots(case, cloud, times, output, vectors=False, vmax=None, dpi=11
     lo = allx[:, :2].min(axis=0)
     hi = allx[:, :2].max(axis=0)
     hi[1] = min(hi[1], fluidx[:, 1].max() + 0.15*(hi[0] - lo[0]))
+    if ymax is not None:
+        hi[1] = ymax
     vmax = vmax or max(np.linalg.norm(f[2]["U"][f[2]["kind"] == 0], axis=1).max()
                        for f in frames)
 
@@ -57,7 +62,7 @@ def cloud_snapshots(case, cloud, times, output, vectors=False, vmax=None, dpi=11
     for ax, (tw, x, a) in zip(axes.flat, frames):
         fluid = a["kind"] == 0
         speed = np.linalg.norm(a["U"], axis=1)
-        s = min(8.0, max(0.5, 20000.0/max(len(x), 1)))
+        s = size or min(8.0, max(0.5, 20000.0/max(len(x), 1)))
         ax.scatter(x[~fluid, 0], x[~fluid, 1], s=s, c="0.6", linewidths=0)
         sc = ax.scatter(x[fluid, 0], x[fluid, 1], s=s, c=speed[fluid], cmap="jet",
                         vmin=0, vmax=vmax, linewidths=0)

@@ -43,6 +43,28 @@ def test_sphDamBreakCompare_prints_the_rms_and_plots(tmp_path):
     assert os.path.getsize(tmp_path/'p.png') > 1000
 
 
+def test_sphDamBreakCompare_paper_rms_against_koshizuka_oka(tmp_path):
+    # Koshizuka & Oka's own points as the run: RMS 0 against them (all 9,
+    # T <= 3.1), not 0 against Martin & Moyce; 0.1 a ahead: 0.1
+    from sphfoam import experiments
+    ko = experiments.koshizuka_oka_front(experiments.project_validation_dir())
+    for name, dz in (('same', 0.0), ('ahead', 0.1)):
+        with open(tmp_path/(name + '.csv'), 'w') as f:
+            f.write('# damBreakGauges\nt,T,Z_a,H_2a\n')
+            f.write(''.join('%r,%r,%r,0.5\n' % (T, T, Z + dz)
+                            for T, Z in zip(ko['T'], ko['Z_over_L'])))
+    r = run(tmp_path, 'sphDamBreakCompare', '--paper', '-o', 'fig3.png',
+            'same.csv', 'ahead.csv')
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    f = lines[0].split()
+    assert f[:3] == ['rms', 'same.csv', 'front_KO'] and float(f[3]) == 0.0
+    assert f[4] == 'front_MM' and float(f[5]) > 0.05 and f[6] == 'height_MM'
+    assert float(lines[1].split()[3]) == pytest.approx(0.1)
+    assert lines[2] == 'plot written to fig3.png'
+    assert os.path.getsize(tmp_path/'fig3.png') > 1000
+
+
 @pytest.mark.parametrize('command', ['sphCloudSnapshots', 'sphFreeSurfaces',
                                      'sphDamBreakCompare', 'sphPressureCompare'])
 def test_help(tmp_path, command):

@@ -3,7 +3,12 @@
 
 A run is a damBreakGauges CSV (columns t, T, Z_a, H_2a); its figures are the
 RMS deviations from Martin & Moyce over T <= tmax, the run interpolated
-linearly at the experimental times, no time shift."""
+linearly at the experimental times, no time shift.
+
+The paper's Fig. 3 (compare_paper, plot_paper; sphDamBreakCompare --paper)
+compares the front with Koshizuka & Oka instead, in the paper's axes
+t* = t sqrt(2g/a) (our T) and H* = H/(2a), over all their points (T <= 3.1,
+before the front reaches the far wall at Z = 4a)."""
 
 from .. import csvio, experiments, pictures
 from ..series import rms_deviation
@@ -55,4 +60,52 @@ def plot(runs, v, output):
         ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(output, dpi=110)
+    print('plot written to', output)
+
+
+# The last of Koshizuka & Oka's points is at T = 3.096, Z = 3.62 a, just
+# before the front reaches the far wall (Z = 4 a)
+PAPER_TMAX = 3.1
+
+
+def compare_paper(specs, v, tmax=PAPER_TMAX):
+    """Runs LABEL=file.csv: prints 'rms LABEL front_KO F front_MM G height_MM
+    H' for each (against Koshizuka & Oka's front, Martin & Moyce's front and
+    height, T <= tmax), returns [(label, columns, F, H)]"""
+    ko = experiments.koshizuka_oka_front(v)
+    front, height = martin_moyce(v)
+    runs = []
+    for spec in specs:
+        label, path = spec.split('=', 1) if '=' in spec else (spec, spec)
+        d = csvio.read_columns(path)
+        fK = rms_deviation(d['T'], d['Z_a'], ko['T'], ko['Z_over_L'], tmax)
+        fZ, fH = deviations(d, front, height, tmax)
+        print('rms %s front_KO %.4f front_MM %.4f height_MM %.4f' % (label, fK, fZ, fH))
+        runs.append((label, d, fK, fH))
+    return runs
+
+
+def plot_paper(runs, v, output):
+    """The paper's Fig. 3: front Z/a against t* beside Koshizuka & Oka (and
+    Martin & Moyce), column height H* beside Martin & Moyce"""
+    plt = pictures.pyplot()
+    mmZ, mmH = martin_moyce(v)
+    ko = experiments.koshizuka_oka_front(v)
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9, 3.6))
+    ax1.plot(ko['T'], ko['Z_over_L'], 'ko', label='Koshizuka & Oka 1996')
+    ax1.plot(mmZ['T'], mmZ['Z_over_a'], 'ks', mfc='none', ms=4, label='Martin & Moyce 1952')
+    ax2.plot(mmH['T_derived'], mmH['H_over_2a'], 'ks', mfc='none', ms=4,
+             label='Martin & Moyce 1952')
+    for label, d, fK, fH in runs:
+        ax1.plot(d['T'], d['Z_a'], '-', label='%s (RMS vs K&O %.3f)' % (label, fK))
+        ax2.plot(d['T'], d['H_2a'], '-', label='%s (RMS %.3f)' % (label, fH))
+    ax1.set(xlabel='t* = t sqrt(2g/a)', ylabel='Z/a', xlim=(0, 3.5), ylim=(1, 4.2),
+            title='Surge front')
+    ax2.set(xlabel='t* = t sqrt(2g/a)', ylabel='H* = H/(2a)', xlim=(0, 3.5), ylim=(0, 1.05),
+            title='Column height')
+    for ax in (ax1, ax2):
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(output, dpi=80)
     print('plot written to', output)
