@@ -2,7 +2,7 @@
 
     errors.py runs.csv PREFIX [--validation DIR]
 
-runs.csv: solver,resolution,elements,cores,wall_s,case (one row per run of
+runs.csv: solver,resolution,elements,cores,wall_s,status,case (one row per run of
 tutorials/damBreakPressure). Each run's downstream-wall sensor (interFoam's
 probes, sphFoam's `sensor` face mean) through the figures of
 sphfoam.validation.damBreakPressure (bin/sphPressureCompare), plus the first
@@ -10,13 +10,15 @@ peak's 5 ms centred average, against Buchner P1: the impact time (tau),
 the 5 ms peak and the quasi-static mean (relative), and the noise (p/(rho g
 H)). Writes PREFIX.csv and PREFIX.txt (the table, and each figure's error
 against the issue's target: arrival +-0.05, peak +-30 %, mean +-10 %,
-noise <= 0.05)."""
+noise <= 0.05; the observed orders of the errors between runs a factor 2
+apart in resolution)."""
 
 import argparse
 import csv
 import math
 import sys
 
+from sphfoam.convergence import observed_order
 from sphfoam.series import NAN, moving_average
 from sphfoam.validation import damBreakPressure as dbp
 
@@ -44,6 +46,13 @@ def figures(case, label):
     return f
 
 
+def resolution(r):
+    """Resolution as a number that doubles with refinement: 1/cell size
+    (interFoam, '0.02m') or N (sphFoam, 'H/40')"""
+    res = r['resolution']
+    return float(res[2:]) if res.startswith('H/') else 1/float(res.rstrip('m'))
+
+
 def fmt(v, f='%.3f'):
     return f % v if isinstance(v, float) and math.isfinite(v) else '-'
 
@@ -66,8 +75,8 @@ def main():
         r['e_noise'] = r['noise']
         r['passes'] = sum(1 for k, lim in TARGETS.items() if abs(r['e_' + k]) <= lim)
 
-    cols = ['solver', 'resolution', 'elements', 'cores', 'wall_s', 'impact', 'peak', 'peak5',
-            'plateau', 'noise', 'e_arrival', 'e_peak5', 'e_plateau', 'e_noise', 'passes']
+    cols = ['solver', 'resolution', 'elements', 'cores', 'wall_s', 'status', 'impact', 'peak',
+            'peak5', 'plateau', 'noise', 'e_arrival', 'e_peak5', 'e_plateau', 'e_noise', 'passes']
     with open(args.prefix + '.csv', 'w') as fh:
         fh.write('# Buchner P1: impact %.4f tau, peak %.4f, plateau %.4f (p/(rho g H), '
                  'tau = t sqrt(g/H), H %g m)\n' % (exp['impact'], exp['peak'], exp['plateau'], H))
@@ -82,10 +91,24 @@ def main():
              % (fmt(exp['impact']), fmt(exp['peak']), fmt(exp['plateau']))]
     for r in rows:
         lines.append('| %s | %s | %s | %s | %.1f | %s | %s (%s %%) | %s (%s %%) | %s | %d of 4 |' % (
-            r['solver'], r['resolution'], r['elements'], r['cores'], float(r['wall_s']),
+            r['solver'], r['resolution'] + ('' if r['status'] == 'completed' else ' (stopped)'),
+            r['elements'], r['cores'], float(r['wall_s']),
             fmt(r['e_arrival'], '%+.3f'), fmt(r['peak5']), fmt(100*r['e_peak5'], '%+.0f'),
             fmt(r['plateau']), fmt(100*r['e_plateau'], '%+.1f'), fmt(r['noise'], '%.4f'),
             r['passes']))
+    # Observed orders of |error| between runs a factor 2 apart in resolution
+    lines += ['', 'Observed orders p = log2(|e(N)|/|e(2N)|) against Buchner P1 (noise: '
+              'against 0):', '', '| solver | N to 2N | arrival | 5 ms peak | mean | noise |',
+              '|---|---|---|---|---|---|']
+    for solver in ('interFoam', 'sphFoam'):
+        byN = {resolution(r): r for r in rows if r['solver'] == solver}
+        for n in sorted(byN):
+            m = [k for k in byN if abs(k/n - 2) < 1e-6]
+            if m:
+                a, b = byN[n], byN[m[0]]
+                lines.append('| %s | %s to %s | %s |' % (solver, a['resolution'], b['resolution'],
+                             ' | '.join(fmt(observed_order(abs(a['e_' + k]), abs(b['e_' + k])),
+                                            '%.2f') for k in TARGETS)))
     lines.append('')
     lines.append('Impact: p > %g rho g H held on average %g ms; peak: %g ms centred average, '
                  'from the touch to %g tau after the impact (P1: its raw peak); mean over tau '

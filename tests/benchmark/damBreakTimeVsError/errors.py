@@ -2,8 +2,10 @@
 
     errors.py runs.csv PREFIX [--validation DIR] [--reference REF.csv] [--tmax 3]
 
-runs.csv: solver,resolution,elements,cores,wall_s_median,wall_s_all,csv (one
-row per configuration, csv = its damBreakGauges output); REF.csv: one such
+runs.csv: solver,resolution,elements,cores,wall_s_median,wall_s_all,status,csv
+(one row per configuration, csv = its damBreakGauges output, status
+completed or stopped: a stopped run's errors from what it wrote, its
+resolution marked with the time it reached); REF.csv: one such
 row, the interFoam reference (its csv relative to REF.csv; without it the
 finest interFoam run of the sweep). Each run's front Z/a and height H/(2a)
 against Martin & Moyce, against the interFoam reference and against the
@@ -93,9 +95,12 @@ def main():
 
     rows = list(csv.DictReader(open(args.runs)))
     for r in rows:
+        r.setdefault('status', 'completed')
         r['data'] = read_columns(r['csv'])
         r['wall'] = float(r['wall_s_median'])
         r['n'] = int(r['resolution'].replace('a/', '').split('x')[0])
+        if r.get('status', 'completed') != 'completed':
+            r['resolution'] += ' (stopped at %.2f s)' % r['data']['t'][-1]
         r['rms_front'], r['rms_height'] = damBreak.deviations(r['data'], mmZ, mmH, args.tmax)
 
     # The two references: interFoam (fine mesh) and extrapolated sphFoam
@@ -113,7 +118,7 @@ def main():
             for row in zip(rex[0]['T'], rex[0]['Z_a'], rex[0]['H_2a']):
                 f.write('%.6g,%.6g,%.6g\n' % row)
 
-    cols = ['solver', 'resolution', 'elements', 'cores', 'wall_s_median', 'wall_s_all',
+    cols = ['solver', 'resolution', 'elements', 'cores', 'wall_s_median', 'wall_s_all', 'status',
             'rms_front', 'rms_height'] + ['%s_%s%s' % (tag, name, part)
                                           for tag in ('ref', 'rex') for name, key in KEYS
                                           for part in ('', '_bias', '_fluct')]
@@ -191,6 +196,7 @@ def main():
                     for k, t in errs[2:])))
 
     # Does sphFoam beat every interFoam point (same cores)?
+    inter = [r for r in rows if r['solver'] == 'interFoam']
     lines.append('')
     for cores in sorted({r['cores'] for r in rows}, key=int):
         sph = [r for r in rows if r['solver'] == 'sphFoam' and r['cores'] == cores]
