@@ -32,6 +32,14 @@ Figures, per run (the experiments' own where they apply):
   noise       standard deviation of the raw face mean about its 10 ms
               centred moving average, in the plateau window (simulations
               only: the digitised curves have no sample noise left)
+  the ablation figures (doc/validation.md, MARIN wall-pressure noise):
+  arrival     tau at which the raw face mean first exceeds 0.2 rho g H (no
+              persistence asked), reported by the table as the difference
+              from Buchner P1's (dArrival)
+  peak5ms     maximum of the 5 ms centred moving average in the peak span
+  mean55      time mean over tau in [3.5, 5.5]
+  noise55     standard deviation of the raw face mean about its 10 ms
+              centred moving average over tau in [3.5, 5.5]
   rms H1, H2  RMS of h/H against Zhou's, at Zhou's times in the run's span
               (tau >= 0): on the experiments' clock (all, and the surge
               alone: tau <= 5.2, before the bore reflected from the wall
@@ -61,6 +69,9 @@ PEAK_SPAN = 0.5             # first peak within this much tau after impact
 AVERAGE = 0.002             # sensor-rate average, s
 NOISE_AVERAGE = 0.01        # noise about this moving average, s
 WINDOW = (3.5, 5.2)         # quasi-static window, tau
+ARRIVAL = 0.2              # ablation arrival: p/(rho g H) above this
+AVERAGE5 = 0.005            # ablation peak: its 5 ms centred average, s
+WINDOW55 = (3.5, 5.5)       # ablation mean and noise window, tau
 WET = 0.05                  # a gauge is wet from h > WET H
 GAUGES = (('H1', 2.725), ('H2', 2.228))     # name, x (m)
 
@@ -72,7 +83,9 @@ COLUMNS = [('label', 'run', '%s'), ('touch', 'touch', '%.3f'), ('impact', 'impac
            ('rmsH2', 'rms H2', '%.4f'), ('rmsH1Surge', 'H1 surge', '%.4f'),
            ('rmsH2Surge', 'H2 surge', '%.4f'), ('rmsH1Own', 'H1 own', '%.4f'),
            ('rmsH2Own', 'H2 own', '%.4f'), ('arrivalH1', 'H1 wet', '%.2f'),
-           ('arrivalH2', 'H2 wet', '%.2f')]
+           ('arrivalH2', 'H2 wet', '%.2f'), ('dArrival', 'dArrival', '%.3f'),
+           ('peak5ms', 'peak 5ms', '%.3f'), ('mean55', 'mean55', '%.3f'),
+           ('noise55', 'noise55', '%.4f')]
 
 
 # Readers of a run --------------------------------------------------------------
@@ -125,6 +138,7 @@ def pressure_figures(T, P, dims, tref, first=True):
     tau by tref); first: report the first contact"""
     imp = impact(T, P, PERSIST/tref, THRESHOLD)
     f = {'impact': imp, 'touch': touch(T, P, THRESHOLD) if first else NAN}
+    idx = []
     if math.isnan(imp):
         f.update(peak=NAN, peakTau=NAN, peakAvg=NAN)
     else:
@@ -141,12 +155,18 @@ def pressure_figures(T, P, dims, tref, first=True):
         else:
             f.update(peak=NAN, peakTau=NAN, peakAvg=NAN)
     f['plateau'] = window_mean(T, P, *WINDOW)
-    f['noise'] = NAN
+    f['mean55'] = window_mean(T, P, *WINDOW55)
+    f['arrival'] = next((t for t, p in zip(T, P) if p > ARRIVAL), NAN)
+    f['noise'] = f['noise55'] = f['peak5ms'] = NAN
     if dims:
         A = moving_average(T, P, NOISE_AVERAGE/tref)
-        d = [p - a for t, p, a in zip(T, P, A) if WINDOW[0] <= t <= WINDOW[1]]
-        if len(d) > 1 and T[-1] >= WINDOW[1]:
-            f['noise'] = sample_std(d)
+        for key, (a, b) in (('noise', WINDOW), ('noise55', WINDOW55)):
+            d = [p - m for t, p, m in zip(T, P, A) if a <= t <= b]
+            if len(d) > 1 and T[-1] >= b:
+                f[key] = sample_std(d)
+        if not math.isnan(imp) and idx:
+            A5 = moving_average(T, P, AVERAGE5/tref)
+            f['peak5ms'] = max(A5[k] for k in idx)
     return f
 
 
@@ -216,6 +236,8 @@ def compare(runs, H, g, rho, rhoAir, v):
           % (THRESHOLD, THRESHOLD, 1e3*PERSIST, PEAK_SPAN, 1e3*AVERAGE, WINDOW[0], WINDOW[1],
              1e3*NOISE_AVERAGE))
     results = exp.figures(tref)
+    bArrival = results[0]['arrival']
+    results[0]['dArrival'] = 0.0
     series = []
     for spec in runs:
         label, case = spec.split('=', 1) if '=' in spec else (os.path.basename(spec), spec)
@@ -228,6 +250,7 @@ def compare(runs, H, g, rho, rhoAir, v):
             ts, ps, ys = pr
             T, P = [t/tref for t in ts], [p/pref for p in ps]
             f = pressure_figures(T, P, True, tref)
+            f['dArrival'] = f['arrival'] - bArrival
             f.update(label=lab, kind='%s, %d point(s) y %g-%g m'
                      % (os.path.basename(os.path.normpath(case)), len(ys), min(ys), max(ys)))
             height_figures(f, hn, exp.zH, f['impact'] - exp.bImpact,

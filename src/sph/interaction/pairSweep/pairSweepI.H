@@ -124,8 +124,10 @@ void Foam::pairSweep
         );
 
         // Wall neighbours: the flux takes the wall particle's own velocity
-        // U[b], the viscous term the wall model's Uwall[b] (pairSweep.H);
-        // the wall force acts; no density diffusion or XSPH
+        // U[b], the viscous term the wall model's Uwall[b] (and, for
+        // artificial viscosity's wallVelocity option, U[b]: pairSweep.H);
+        // the wall force acts; density diffusion only where its wallPairs
+        // option asks; no XSPH
         nbrs.forEachWallNeighbour
         (
             a, x,
@@ -134,11 +136,20 @@ void Foam::pairSweep
                 setNeighbour(q, P, b, rab, r2);
                 const Real r = std::sqrt(q.r2);
                 q.F = kernel_.template gradFactor<Real>(r);
-                flux.add(q, pA, b, r, toReal<Real>(ua - U[b]), acc, drho);
+                const vec uabWall = toReal<Real>(ua - U[b]);
+                const vec uabModel = toReal<Real>(ua - Uwall[b]);
+                flux.addWall(q, pA, b, r, uabWall, uabModel, acc, drho);
 
                 if constexpr (Viscosity::enabled)
                 {
-                    acc += viscosity_.accel(q, toReal<Real>(ua - Uwall[b]));
+                    acc += viscosity_.accelWall(q, uabModel, uabWall);
+                }
+                if constexpr (DensityDiffusion::enabled)
+                {
+                    if (densityDiffusion.wallPairs())
+                    {
+                        drho += densityDiffusion.term(q);
+                    }
                 }
                 if constexpr (WallForce::enabled)
                 {

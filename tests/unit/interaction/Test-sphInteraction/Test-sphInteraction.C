@@ -26,7 +26,11 @@ Description
     checks that it can fail: a pressure changed by one part in 10^6 must
     be detected in every combination, and any two combinations that differ
     in one model only must give different rates (so every term acts in the
-    scene). And the wall model's inputs act where they should: without
+    scene). The fluid-wall pair options of the coeffs dictionaries
+    (deltaSPHCoeffs/wallPairs, artificialCoeffs/wallVelocity,
+    weaklyCompressibleCoeffs/wallTension, RiemannCoeffs' four) have their
+    own references in DATA/options/, and each must move the rates.
+    And the wall model's inputs act where they should: without
     wall density evolution (Adami) the walls get no density rate and the
     fluid the same rates; a wall velocity for the viscous term changes the
     rates of the combinations with a viscosity and of no other.
@@ -384,6 +388,58 @@ int main(int argc, char* argv[])
                 << " term changes " << badG << " values" << endl;
         }
         SPH_CHECK((badG > 0) == (w[2] != "none"));
+    }
+
+    // The fluid-wall pair options (coeffs keywords, off by default): each
+    // against its reference in DATA/options/, and each acts (differs from
+    // the same combination without it). Evaluated with the ghost wall
+    // velocity, so that artificial viscosity's wallVelocity can act
+    {
+        vectorField ghost(P.U);
+        forAll(ghost, i) if (!P.isFluid(i)) ghost[i] = vector(-0.3, 0.1, 0);
+        const word wc("weaklyCompressible_cubicSpline_laminarArtificial_none_none_deltaSPH");
+        const word rc("Riemann_cubicSpline_laminar_none_none_none");
+        // name, combination, coeffs dictionary, keyword, value
+        const List<FixedList<word, 5>> options
+        ({
+            {"deltaSPHWallPairs", wc, "deltaSPHCoeffs", "wallPairs", "yes"},
+            {"artificialWallVelocityWall", wc, "artificialCoeffs", "wallVelocity", "wall"},
+            {"artificialWallVelocityNone", wc, "artificialCoeffs", "wallVelocity", "none"},
+            {"weaklyCompressibleWallTension", wc, "weaklyCompressibleCoeffs", "wallTension", "no"},
+            {"RiemannWallPressureDissipation", rc, "RiemannCoeffs", "wallPressureDissipation", "no"},
+            {"RiemannWallDensityDissipation", rc, "RiemannCoeffs", "wallDensityDissipation", "no"},
+            {"RiemannWallTension", rc, "RiemannCoeffs", "wallTension", "no"},
+            {"RiemannWallDissipationVelocity", rc, "RiemannCoeffs", "wallDissipationVelocity", "model"}
+        });
+        const fileName optDir(dir/"options");
+        if (writing) mkDir(optDir);
+        for (const FixedList<word, 5>& o : options)
+        {
+            const wordList w(parts(o[1]));
+            const sphParameters params(parameters());
+            dictionary dict(caseDict(w));
+            autoPtr<sphInteraction> Ioff(sphInteraction::New(dict, params, w[1], true));
+            dict.subDictOrAdd(o[2]).add(o[3], o[4], true);
+            autoPtr<sphInteraction> Ion(sphInteraction::New(dict, params, w[1], true));
+            const List<FixedList<scalar, 7>> off(columns(evaluate(*Ioff, P, &ghost)));
+            const List<FixedList<scalar, 7>> on(columns(evaluate(*Ion, P, &ghost)));
+            const fileName f(optDir/(o[0] + ".dat"));
+            if (writing)
+            {
+                write(f, o[1] + " " + o[2] + "/" + o[3] + " " + o[4], on);
+                ++nWritten;
+                continue;
+            }
+            scalar worst = 0;
+            const List<FixedList<scalar, 7>> ref(read(f));
+            const label bad = ref.empty() ? 1 : compare(on, ref, worst);
+            scalar worstOff = 0;
+            const label acts = compare(on, off, worstOff);
+            Info<< "    option " << o[0] << ": " << bad << " values off the"
+                << " reference (worst " << worst << "), " << acts
+                << " values moved by it (largest " << worstOff << ')' << endl;
+            SPH_CHECK(!ref.empty() && bad == 0 && acts > 0);
+        }
     }
 
     // Every model acts: combinations one model apart differ

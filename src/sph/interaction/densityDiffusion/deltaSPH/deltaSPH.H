@@ -22,13 +22,21 @@ Description
         rhoH_ba    = rho0 g.(x_b - x_a)/c0^2
 
     (the hydrostatic density difference of the linearised equation of
-    state), over fluid neighbours only: wall particles keep their
+    state), over fluid neighbours only by default: wall particles keep their
     continuity density. delta = 0.1 is the usual choice; none costs nothing.
+
+    wallPairs yes adds the term over wall neighbours too, with the wall
+    particle's density from the wall model (Adami: the equation of state's
+    inverse of the extrapolated wall pressure, whose hydrostatic part the
+    rhoH term cancels), as DualSPHysics' DBC and mDBC diffuse towards
+    their boundary particles' density: the fluid next to a wall is then
+    smoothed like the bulk, as the Riemann flux's density dissipation
+    does in its wall pairs. The wall particle's own density is not changed.
 
 Usage
     \verbatim
         densityDiffusion  deltaSPH;
-        deltaSPHCoeffs    { delta 0.1; }     // 0 <= delta <= 1
+        deltaSPHCoeffs    { delta 0.1; wallPairs no; }  // 0 <= delta <= 1
     \endverbatim
 
     Where the entries comprise (in constant/sphProperties):
@@ -36,6 +44,7 @@ Usage
         Property             | Description                                    | Required | Default value
         densityDiffusion     | deltaSPH or none                               | no       | none
         deltaSPHCoeffs/delta | Coefficient delta, 0 to 1 (0: not compiled in) | no       | 0.1
+        deltaSPHCoeffs/wallPairs | Also over wall neighbours: yes or no    | no       | no
     \endtable
 
 SourceFiles
@@ -70,6 +79,9 @@ struct deltaSPH
     //- rho0 g/c0^2: hydrostatic density gradient
     vector rhoHGrad_;
 
+    //- Whether the term acts on fluid-wall pairs too
+    bool wallPairs_;
+
     //- delta of deltaSPHCoeffs (default 0.1): the one place the keyword
     //  is read and checked (sphInteraction::New selects the loop without
     //  the term when it is 0)
@@ -85,7 +97,12 @@ struct deltaSPH
     :
         coeff_(readDelta(dict)*params.h*params.c0),
         rho0OverC02_(params.rho0/sqr(params.c0)),
-        rhoHGrad_(rho0OverC02_*params.g)
+        rhoHGrad_(rho0OverC02_*params.g),
+        wallPairs_
+        (
+            dict.optionalSubDict("deltaSPHCoeffs")
+           .getOrDefault<bool>("wallPairs", false)
+        )
     {}
 
     //- The same term for the gravity g of this evaluation (a shaken
@@ -94,8 +111,12 @@ struct deltaSPH
     :
         coeff_(d.coeff_),
         rho0OverC02_(d.rho0OverC02_),
-        rhoHGrad_(rho0OverC02_*g)
+        rhoHGrad_(rho0OverC02_*g),
+        wallPairs_(d.wallPairs_)
     {}
+
+    //- Whether the term acts on fluid-wall pairs too
+    bool wallPairs() const { return wallPairs_; }
 
     //- Contribution to drho_a/dt; rab = x_a - x_b, F: grad_a W = F rab
     template<class Real>

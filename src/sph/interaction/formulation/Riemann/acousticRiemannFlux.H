@@ -39,10 +39,35 @@ Description
     The limiter replaces artificial viscosity and the density dissipation
     replaces delta-SPH: no density diffusion is compiled with it.
 
+    Options for fluid-wall pairs (departures from the paper, to find which
+    part of the dissipation slows a surge along a wall; all default yes,
+    the paper's scheme):
+    - wallPressureDissipation no: beta = 0, the pair pressure is the mean
+      (p_a + p_b)/2. Against the wall's prescribed velocity a particle
+      sliding along the wall approaches the wall particles ahead of it,
+      and the limiter's pressure rise then acts as a friction;
+    - wallDensityDissipation no: the r (p_a - p_b)'/(rho0 c0) term is left
+      out of the wall pairs' continuity;
+    - wallTension no: p_a is taken as max(p_a, 0) in wall pairs, so that a
+      fluid particle in tension is not pulled into the wall;
+    - wallDissipationVelocity model: the limiter's approach speed U_L - U_R
+      (not the continuity term) from the wall model's velocity (Adami's
+      mirror; with AdamiCoeffs slip freeSlip the fluid's tangential
+      velocity and mirrored normal one, so that only the approach along the
+      wall normal is dissipated, as SPHinXsys takes it) instead of the
+      wall particle's own (own, the default).
+
 Usage
     \verbatim
         formulation Riemann;
         viscosity   laminar;            // none | laminar
+        RiemannCoeffs                   // optional, all yes | no
+        {
+            wallPressureDissipation yes;
+            wallDensityDissipation  yes;
+            wallTension             yes;
+            wallDissipationVelocity own;    // own | model
+        }
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
@@ -53,6 +78,7 @@ Usage
 #include "sphParticles.H"
 #include "sphParameters.H"
 #include "sphPair.H"
+#include "sphCheck.H"
 
 namespace Foam
 {
@@ -71,11 +97,40 @@ struct acousticRiemannFlux
     const scalar c0;
     const scalar rho0;
 
-    acousticRiemannFlux(const dictionary&, const sphParameters& params)
+    //- The fluid-wall pair options (Description)
+    const bool wallPressureDissipation;
+    const bool wallDensityDissipation;
+    const bool wallTension;
+    const bool wallDissipationModel;
+
+    acousticRiemannFlux(const dictionary& dict, const sphParameters& params)
     :
         impedance(params.rho0*params.c0),
         c0(params.c0),
-        rho0(params.rho0)
+        rho0(params.rho0),
+        wallPressureDissipation
+        (
+            dict.optionalSubDict("RiemannCoeffs")
+           .getOrDefault<bool>("wallPressureDissipation", true)
+        ),
+        wallDensityDissipation
+        (
+            dict.optionalSubDict("RiemannCoeffs")
+           .getOrDefault<bool>("wallDensityDissipation", true)
+        ),
+        wallTension
+        (
+            dict.optionalSubDict("RiemannCoeffs")
+           .getOrDefault<bool>("wallTension", true)
+        ),
+        wallDissipationModel
+        (
+            sphCheck::oneOf
+            (
+                dict.optionalSubDict("RiemannCoeffs"),
+                "wallDissipationVelocity", {"own", "model"}, "own"
+            ) == "model"
+        )
     {}
 
     //- One evaluation's inputs, in the pair arithmetic Real
@@ -88,6 +143,47 @@ struct acousticRiemannFlux
         const Real betaSlope_;
         //- rho0 g of this evaluation, for the hydrostatic part
         const Vector<Real> rho0g_;
+        const bool wallPressureDissipation_;
+        const bool wallDensityDissipation_;
+        const bool wallTension_;
+        const bool wallDissipationModel_;
+
+        //- The pair's terms, with or without each dissipation; uJump the
+        //  limiter's approach speed
+        void addPair
+        (
+            const sphPairOf<Real>& q,
+            const Real pA,
+            const label b,
+            const Real r,
+            const Vector<Real>& uab,
+            Vector<Real>& acc,
+            Real& drho,
+            const bool pressureDissipation,
+            const bool densityDissipation,
+            const Real uJump
+        ) const
+        {
+            const Real pB = p_[b];
+            const Real ur = uab & q.rab;
+            const Real beta =
+                pressureDissipation
+              ? min(betaSlope_*max(uJump, Real(0)), Real(1))
+              : Real(0);
+            const Real pStar = Real(0.5)*(pA + pB + beta*impedance_*uJump);
+
+            acc -= (2*q.mb*pStar*q.invRhoA*q.invRhoB*q.F)*q.rab;
+            if (densityDissipation)
+            {
+                drho +=
+                    q.rhoA*(q.mb*q.invRhoB)
+                   *(ur + r*(pA - pB - (rho0g_ & q.rab))*invZ_)*q.F;
+            }
+            else
+            {
+                drho += q.rhoA*(q.mb*q.invRhoB)*ur*q.F;
+            }
+        }
 
     public:
 
@@ -103,7 +199,11 @@ struct acousticRiemannFlux
             invZ_(1/f.impedance),
             impedance_(f.impedance),
             betaSlope_(f.limiter/f.c0),
-            rho0g_(f.rho0*g.x(), f.rho0*g.y(), f.rho0*g.z())
+            rho0g_(f.rho0*g.x(), f.rho0*g.y(), f.rho0*g.z()),
+            wallPressureDissipation_(f.wallPressureDissipation),
+            wallDensityDissipation_(f.wallDensityDissipation),
+            wallTension_(f.wallTension),
+            wallDissipationModel_(f.wallDissipationModel)
         {}
 
         //- What particle a brings to each of its pairs: p_a
@@ -125,16 +225,29 @@ struct acousticRiemannFlux
             Real& drho
         ) const
         {
-            const Real pB = p_[b];
-            const Real ur = uab & q.rab;
-            const Real uJump = -ur/r;
-            const Real beta = min(betaSlope_*max(uJump, Real(0)), Real(1));
-            const Real pStar = Real(0.5)*(pA + pB + beta*impedance_*uJump);
+            addPair(q, pA, b, r, uab, acc, drho, true, true, -(uab & q.rab)/r);
+        }
 
-            acc -= (2*q.mb*pStar*q.invRhoA*q.invRhoB*q.F)*q.rab;
-            drho +=
-                q.rhoA*(q.mb*q.invRhoB)
-               *(ur + r*(pA - pB - (rho0g_ & q.rab))*invZ_)*q.F;
+        //- The same for a wall neighbour b (its own velocity in uab, the
+        //  wall model's in uabModel), with the wall pair options
+        void addWall
+        (
+            const sphPairOf<Real>& q,
+            const Real pA,
+            const label b,
+            const Real r,
+            const Vector<Real>& uab,
+            const Vector<Real>& uabModel,
+            Vector<Real>& acc,
+            Real& drho
+        ) const
+        {
+            addPair
+            (
+                q, wallTension_ ? pA : max(pA, Real(0)), b, r, uab, acc, drho,
+                wallPressureDissipation_, wallDensityDissipation_,
+                -((wallDissipationModel_ ? uabModel : uab) & q.rab)/r
+            );
         }
     };
 };

@@ -20,9 +20,16 @@ Description
     evaluation. The scheme has no dissipation of its own: artificial
     viscosity and delta-SPH density diffusion are its companions.
 
+    Option wallTension no (not in Monaghan 1994): in fluid-wall pairs
+    p_a/rho_a^2 is taken as max(p_a, 0)/rho_a^2, so that a wall pair's
+    pressure term cannot pull a fluid particle in tension into the wall
+    (Adami's wall pressure is clipped at 0 already, the fluid's is not).
+    The pair is then not symmetric, but walls take no force from it.
+
 Usage
     \verbatim
         formulation weaklyCompressible;     // the default
+        weaklyCompressibleCoeffs { wallTension yes; }   // yes (default) | no
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
@@ -43,25 +50,37 @@ struct monaghanFlux
 {
     static constexpr bool withDensityDiffusion = true;
 
-    monaghanFlux(const dictionary&, const sphParameters&) {}
+    //- Whether a fluid particle in tension keeps it in wall pairs
+    const bool wallTension;
+
+    monaghanFlux(const dictionary& dict, const sphParameters&)
+    :
+        wallTension
+        (
+            dict.optionalSubDict("weaklyCompressibleCoeffs")
+           .getOrDefault<bool>("wallTension", true)
+        )
+    {}
 
     //- One evaluation's inputs, in the pair arithmetic Real
     template<class Real>
     class evaluation
     {
         const UList<scalar>& pOverRho2_;
+        const bool wallTension_;
 
     public:
 
         evaluation
         (
-            const monaghanFlux&,
+            const monaghanFlux& f,
             const sphParticles&,
             const UList<scalar>& pOverRho2,
             const vector&
         )
         :
-            pOverRho2_(pOverRho2)
+            pOverRho2_(pOverRho2),
+            wallTension_(f.wallTension)
         {}
 
         //- What particle a brings to each of its pairs: p_a/rho_a^2
@@ -84,6 +103,23 @@ struct monaghanFlux
         {
             drho += q.mb*(uab & q.rab)*q.F;
             acc -= (q.mb*(pA + Real(pOverRho2_[b]))*q.F)*q.rab;
+        }
+
+        //- The same for a wall neighbour b (its own velocity in uab; the
+        //  wall model's, uabModel, is not used)
+        void addWall
+        (
+            const sphPairOf<Real>& q,
+            const Real pA,
+            const label b,
+            const Real r,
+            const Vector<Real>& uab,
+            const Vector<Real>&,
+            Vector<Real>& acc,
+            Real& drho
+        ) const
+        {
+            add(q, wallTension_ ? pA : max(pA, Real(0)), b, r, uab, acc, drho);
         }
     };
 };

@@ -16,10 +16,18 @@ Description
 
     It adds a viscosity of about alpha h c0/8 (2D).
 
+    In fluid-wall pairs u_b is by default the wall model's velocity (for
+    Adami's no-slip walls the mirror 2 u_w - u~_a: a relative velocity of
+    about 2 u, a wall drag and a normal push on fluid sliding along the
+    wall). wallVelocity wall takes the wall particle's own, prescribed
+    velocity instead (u_w); none leaves Pi out of wall pairs (the wall then
+    dissipates only through the laminar term and the wall model).
+
 Usage
     \verbatim
         viscosity        artificial;
-        artificialCoeffs { alpha 0.01; }    // 0 <= alpha <= 1
+        artificialCoeffs { alpha 0.01; wallVelocity mirror; }
+                         // 0 <= alpha <= 1; mirror (default) | wall | none
     \endverbatim
 
     Where the entries comprise (in constant/sphProperties):
@@ -27,6 +35,7 @@ Usage
         Property               | Description               | Required | Default value
         viscosity              | artificial                | yes      |
         artificialCoeffs/alpha | Coefficient alpha, 0 to 1 | no       | 0.01
+        artificialCoeffs/wallVelocity | u_b of wall pairs: mirror, wall or none | no | mirror
     \endtable
 
 SourceFiles
@@ -56,6 +65,26 @@ struct artificial
     scalar eta2_;
     scalar h_;
 
+    //- u_b of fluid-wall pairs: the wall model's, the wall's own, or no Pi
+    enum class wallVelocity { mirror, wall, none };
+    wallVelocity wallVelocity_;
+
+    static wallVelocity readWallVelocity(const dictionary& dict)
+    {
+        const word w
+        (
+            sphCheck::oneOf
+            (
+                dict.optionalSubDict("artificialCoeffs"), "wallVelocity",
+                wordList({"mirror", "wall", "none"}), "mirror"
+            )
+        );
+        return
+            w == "wall" ? wallVelocity::wall
+          : w == "none" ? wallVelocity::none
+          : wallVelocity::mirror;
+    }
+
     artificial(const dictionary& dict, const sphParameters& params)
     :
         alphaCh_
@@ -66,7 +95,8 @@ struct artificial
             )*params.c0*params.h
         ),
         eta2_(0.01*sqr(params.h)),
-        h_(params.h)
+        h_(params.h),
+        wallVelocity_(readWallVelocity(dict))
     {}
 
     scalar nu() const { return 0; }
@@ -76,6 +106,24 @@ struct artificial
     (
         const sphPairOf<Real>& q, const Vector<Real>& uab
     ) const;
+
+    //- The term in a fluid-wall pair (uabMirror: with the wall model's
+    //  velocity, uabWall: with the wall particle's own)
+    template<class Real>
+    inline Vector<Real> accelWall
+    (
+        const sphPairOf<Real>& q,
+        const Vector<Real>& uabMirror,
+        const Vector<Real>& uabWall
+    ) const
+    {
+        switch (wallVelocity_)
+        {
+            case wallVelocity::wall: return accel(q, uabWall);
+            case wallVelocity::none: return Vector<Real>(Zero);
+            default: return accel(q, uabMirror);
+        }
+    }
 };
 
 } // End namespace sphViscosityModels

@@ -70,6 +70,20 @@ struct laminar
     (
         const sphPairOf<Real>& q, const Vector<Real>& uab
     ) const;
+
+    //- The term in a fluid-wall pair: uabMirror with the wall model's
+    //  velocity (the no-slip mirror for Adami), uabWall with the wall
+    //  particle's own
+    template<class Real>
+    inline Vector<Real> accelWall
+    (
+        const sphPairOf<Real>& q,
+        const Vector<Real>& uabMirror,
+        const Vector<Real>&
+    ) const
+    {
+        return accel(q, uabMirror);
+    }
 };
 
 } // End namespace sphViscosityModels

@@ -55,6 +55,20 @@ struct laminarArtificial
     (
         const sphPairOf<Real>& q, const Vector<Real>& uab
     ) const;
+
+    //- In a fluid-wall pair: the laminar term with the wall model's
+    //  velocity, Pi as artificialCoeffs/wallVelocity says
+    template<class Real>
+    inline Vector<Real> accelWall
+    (
+        const sphPairOf<Real>& q,
+        const Vector<Real>& uabMirror,
+        const Vector<Real>& uabWall
+    ) const
+    {
+        return
+            lam_.accel(q, uabMirror) + art_.accelWall(q, uabMirror, uabWall);
+    }
 };
 
 } // End namespace sphViscosityModels

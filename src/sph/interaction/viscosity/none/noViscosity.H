@@ -50,6 +50,20 @@ struct none
     {
         return Vector<Real>(Zero);
     }
+
+    //- The term in a fluid-wall pair: uabMirror with the wall model's
+    //  velocity (the no-slip mirror for Adami), uabWall with the wall
+    //  particle's own
+    template<class Real>
+    inline Vector<Real> accelWall
+    (
+        const sphPairOf<Real>& q,
+        const Vector<Real>& uabMirror,
+        const Vector<Real>&
+    ) const
+    {
+        return accel(q, uabMirror);
+    }
 };
 
 } // End namespace sphViscosityModels
