@@ -40,6 +40,20 @@ def test_pressure_figures_of_a_clean_impact():
     assert f['noise'] == pytest.approx(0.0, abs=1e-9)
 
 
+def test_the_ablation_figures():
+    """arrival: first raw p > 0.2; 5 ms peak below the raw one; mean and
+    noise over tau 3.5-5.5, the noise of a +-0.1 sample-to-sample
+    alternation (far faster than the 10 ms average) 0.1"""
+    T, P = impact_series()
+    P = [p + (0.1*(-1)**i if t >= 3.2 else 0.0) for i, (t, p) in enumerate(zip(T, P))]
+    f = dbp.pressure_figures(T, P, True, 1.0)
+    assert f['arrival'] == pytest.approx(2.009)     # the first sample above 0.2
+    assert f['peak'] == pytest.approx(1.2)
+    assert 0.5 < f['peak5ms'] < f['peakAvg'] < 1.2  # a wider average rounds more
+    assert f['mean55'] == pytest.approx(0.5, abs=1e-3)
+    assert f['noise55'] == pytest.approx(0.1, rel=0.02)
+
+
 def test_a_precursor_is_the_touch_not_the_impact():
     T, P = impact_series(precursor=1.0)
     f = dbp.pressure_figures(T, P, True, 1.0)
