@@ -254,7 +254,12 @@ List<FixedList<scalar, 7>> read(const fileName& f)
 }
 
 
-void write(const fileName& f, const word& key, const List<FixedList<scalar, 7>>& c)
+void write
+(
+    const fileName& f,
+    const std::string& key,
+    const List<FixedList<scalar, 7>>& c
+)
 {
     OFstream os(f);
     os.precision(17);
