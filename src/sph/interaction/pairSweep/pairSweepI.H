@@ -142,7 +142,16 @@ void Foam::pairSweep
 
                 if constexpr (Viscosity::enabled)
                 {
-                    acc += viscosity_.accelWall(q, uabModel, uabWall);
+                    // The default through accel itself, so that the
+                    // compiler fuses its terms as it did before the option
+                    if (viscosity_.wallMirror())
+                    {
+                        acc += viscosity_.accel(q, uabModel);
+                    }
+                    else
+                    {
+                        acc += viscosity_.accelWall(q, uabModel, uabWall);
+                    }
                 }
                 if constexpr (DensityDiffusion::enabled)
                 {

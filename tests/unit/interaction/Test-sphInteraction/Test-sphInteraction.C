@@ -405,33 +405,43 @@ int main(int argc, char* argv[])
         const word wc("weaklyCompressible_cubicSpline_laminarArtificial_none_none_deltaSPH");
         const word rc("Riemann_cubicSpline_laminar_none_none_none");
         // name, combination, coeffs dictionary, keyword, value
-        const List<FixedList<word, 5>> options
-        ({
-            {"deltaSPHWallPairs", wc, "deltaSPHCoeffs", "wallPairs", "yes"},
-            {"artificialWallVelocityWall", wc, "artificialCoeffs", "wallVelocity", "wall"},
-            {"artificialWallVelocityNone", wc, "artificialCoeffs", "wallVelocity", "none"},
-            {"weaklyCompressibleWallTension", wc, "weaklyCompressibleCoeffs", "wallTension", "no"},
-            {"RiemannWallPressureDissipation", rc, "RiemannCoeffs", "wallPressureDissipation", "no"},
-            {"RiemannWallDensityDissipation", rc, "RiemannCoeffs", "wallDensityDissipation", "no"},
-            {"RiemannWallTension", rc, "RiemannCoeffs", "wallTension", "no"},
-            {"RiemannWallDissipationVelocity", rc, "RiemannCoeffs", "wallDissipationVelocity", "model"}
-        });
+        struct option { const char* name; const char* key; const char* dict;
+            const char* keyword; const char* value; };
+        const char* wcKey = wc.c_str();
+        const char* rcKey = rc.c_str();
+        const option options[] =
+        {
+            {"deltaSPHWallPairs", wcKey, "deltaSPHCoeffs", "wallPairs", "yes"},
+            {"artificialWallVelocityWall", wcKey, "artificialCoeffs", "wallVelocity", "wall"},
+            {"artificialWallVelocityNone", wcKey, "artificialCoeffs", "wallVelocity", "none"},
+            {"weaklyCompressibleWallTension", wcKey, "weaklyCompressibleCoeffs", "wallTension", "no"},
+            {"RiemannWallPressureDissipation", rcKey, "RiemannCoeffs", "wallPressureDissipation", "no"},
+            {"RiemannWallDensityDissipation", rcKey, "RiemannCoeffs", "wallDensityDissipation", "no"},
+            {"RiemannWallTension", rcKey, "RiemannCoeffs", "wallTension", "no"},
+            {"RiemannWallDissipationVelocity", rcKey, "RiemannCoeffs", "wallDissipationVelocity", "model"}
+        };
         const fileName optDir(dir/"options");
         if (writing) mkDir(optDir);
-        for (const FixedList<word, 5>& o : options)
+        for (const option& o : options)
         {
-            const wordList w(parts(o[1]));
+            const wordList w(parts(word(o.key)));
             const sphParameters params(parameters());
             dictionary dict(caseDict(w));
             autoPtr<sphInteraction> Ioff(sphInteraction::New(dict, params, w[1], true));
-            dict.subDictOrAdd(o[2]).add(o[3], o[4], true);
+            dict.subDictOrAdd(o.dict).add(word(o.keyword), word(o.value), true);
             autoPtr<sphInteraction> Ion(sphInteraction::New(dict, params, w[1], true));
             const List<FixedList<scalar, 7>> off(columns(evaluate(*Ioff, P, &ghost)));
             const List<FixedList<scalar, 7>> on(columns(evaluate(*Ion, P, &ghost)));
-            const fileName f(optDir/(o[0] + ".dat"));
+            const fileName f(optDir/(word(o.name) + ".dat"));
             if (writing)
             {
-                write(f, o[1] + " " + o[2] + "/" + o[3] + " " + o[4], on);
+                write
+                (
+                    f,
+                    std::string(o.key) + " " + o.dict + "/" + o.keyword + " "
+                  + o.value,
+                    on
+                );
                 ++nWritten;
                 continue;
             }
@@ -440,7 +450,7 @@ int main(int argc, char* argv[])
             const label bad = ref.empty() ? 1 : compare(on, ref, worst);
             scalar worstOff = 0;
             const label acts = compare(on, off, worstOff);
-            Info<< "    option " << o[0] << ": " << bad << " values off the"
+            Info<< "    option " << o.name << ": " << bad << " values off the"
                 << " reference (worst " << worst << "), " << acts
                 << " values moved by it (largest " << worstOff << ')' << endl;
             SPH_CHECK(!ref.empty() && bad == 0 && acts > 0);

@@ -107,6 +107,9 @@ struct artificial
         const sphPairOf<Real>& q, const Vector<Real>& uab
     ) const;
 
+    //- Whether the wall pairs take accel with the wall model's velocity
+    bool wallMirror() const { return wallVelocity_ == wallVelocity::mirror; }
+
     //- The term in a fluid-wall pair (uabMirror: with the wall model's
     //  velocity, uabWall: with the wall particle's own)
     template<class Real>

@@ -71,6 +71,10 @@ struct laminar
         const sphPairOf<Real>& q, const Vector<Real>& uab
     ) const;
 
+    //- Whether the wall pairs take accel with the wall model's velocity
+    //  (then the sweep calls accel itself: bytes as before the option)
+    bool wallMirror() const { return true; }
+
     //- The term in a fluid-wall pair: uabMirror with the wall model's
     //  velocity (the no-slip mirror for Adami), uabWall with the wall
     //  particle's own

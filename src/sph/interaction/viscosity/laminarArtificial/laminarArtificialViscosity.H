@@ -56,6 +56,9 @@ struct laminarArtificial
         const sphPairOf<Real>& q, const Vector<Real>& uab
     ) const;
 
+    //- Whether the wall pairs take accel with the wall model's velocity
+    bool wallMirror() const { return art_.wallMirror(); }
+
     //- In a fluid-wall pair: the laminar term with the wall model's
     //  velocity, Pi as artificialCoeffs/wallVelocity says
     template<class Real>
