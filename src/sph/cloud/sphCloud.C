@@ -144,7 +144,8 @@ void Foam::sphCloud::acousticStep(const scalar t0, const scalar dt)
     // owners after each change
     neighbourhood_.update
     (
-        particles_, rates_, ratesCurrent_, timeStep_.reach(dt)
+        particles_, rates_, ratesCurrent_,
+        timeStep_.reach(dt) + shifting_->maxShift()
     );
     if (!ratesCurrent_)
     {
@@ -171,6 +172,18 @@ void Foam::sphCloud::acousticStep(const scalar t0, const scalar dt)
     }
     neighbourhood_.refresh(particles_);
     ratesCurrent_ = integrator_->endRatesCurrent();
+    if (shifting_->active())
+    {
+        // From where the step left the particles (the lists, rebuilt if
+        // the step outran their skin); the ghosts copy the shifted owners
+        neighbourhood_.ensureValid(particles_, rates_, ratesCurrent_);
+        counters_.work
+        (
+            [&]{ shifting_->shift(particles_, neighbourhood_.lists(), dt); }
+        );
+        neighbourhood_.refresh(particles_);
+        ratesCurrent_ = false;
+    }
     timeStep_.stepped(dt);
     counters_.stepped();
     ++stepIndex_;

@@ -51,6 +51,7 @@ Usage
         kernel           cubicSpline;
         walls            { patches (leftWall rightWall lowerWall); layers 4; }
         wallBoundary     Adami;             // dynamic | Adami (wallBoundary)
+        shifting         none;              // none | Fickian (particleShifting)
                                             // + motion { <patch> {...} } (wallMotion)
         fluid            { source setFieldsDict; }
         reorderInterval  20;                // steps between sorts by cell
@@ -82,6 +83,7 @@ Usage
         walls/motion           | Prescribed motion per patch (wallMotion)         | no       | none
         wallBoundary           | Wall model: dynamic or Adami (wallBoundary)      | no       | dynamic
         densityReinitialisation| {type none or Shepard; interval N}               | no       | none
+        shifting               | Particle shifting: none or Fickian (particleShifting) | no  | none
         fluid/source           | setFieldsDict, regions or alpha                  | no       | setFieldsDict
         reorderInterval        | Steps between sorts by cell, 1 to 100000         | no       | 20
         neighbourSkin          | Skin of the neighbour lists / h, 0 to 2          | no       | 0.3
@@ -122,6 +124,7 @@ SourceFiles
 #include "sphInteraction.H"
 #include "wallBoundary.H"
 #include "densityReinitialisation.H"
+#include "particleShifting.H"
 #include "sphTimeIntegration.H"
 #include "wallMotion.H"
 #include "frameAcceleration.H"
@@ -180,6 +183,7 @@ class sphCloud
         autoPtr<equationOfState> eos_;
         autoPtr<wallBoundary> boundary_;
         autoPtr<densityReinitialisation> densityReinit_;
+        autoPtr<particleShifting> shifting_;
         autoPtr<sphInteraction> interaction_;
         autoPtr<sphTimeIntegration> integrator_;
         autoPtr<wallMotion> motion_;

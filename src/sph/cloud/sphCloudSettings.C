@@ -133,6 +133,7 @@ void Foam::sphCloud::setModels()
     boundary_ = wallBoundary::New(dict_, mesh_, params_, *kernel_);
     densityReinit_ =
         densityReinitialisation::New(dict_, *kernel_, params_.rho0);
+    shifting_ = particleShifting::New(dict_, params_, *kernel_);
     interaction_ =
         sphInteraction::New(dict_, params_, kernel_->type(), haveWalls);
     eos_->checkViscousBound(interaction_->nu(), params_.fluidHeight);

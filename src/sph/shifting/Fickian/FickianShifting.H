@@ -1,0 +1,156 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam | weakly compressible SPH for free-surface flow, built on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later, as OpenFOAM.
+
+Class
+    Foam::particleShiftings::Fickian
+
+Description
+    Fickian particle shifting (Lind, Xu, Stansby & Rogers 2012, J. Comput.
+    Phys. 231:1499), in the weakly compressible form of Skillen et al. 2013
+    (Comput. Methods Appl. Mech. Eng. 265:163) that DualSPHysics uses
+    (Mokos et al. 2017): after each step, fluid particle a moves by
+
+        dr_a = -A h |u_a| dt grad C_a,
+        grad C_a = sum_b V_b (1 + R (W_ab/W(dx))^n) grad_a W_ab,
+
+    over its fluid and wall neighbours b (V_b = m_b/rho_b). A is about 2
+    (Skillen et al.: 1 to 6); R = 0 is DualSPHysics's choice, R = 0.2,
+    n = 4 Lind et al.'s anti-clumping term. The shift's length is capped at
+    maxShift dx, as in DualSPHysics (0.1 dx; there per component).
+
+    Free surface, detected by the divergence of the position,
+    div r_a = -sum_b V_b r_ab . grad_a W_ab (nDim inside the fluid, about
+    half of it at a flat surface, 0 for a lone particle):
+      - div r >= freeSurfaceThreshold: the full shift (bulk fluid);
+      - splashThreshold <= div r < freeSurfaceThreshold: the particle is
+        near the surface and its shift loses its normal component,
+        dr <- (I - n n) dr (Lind et al. 2012 sec. 3.3), so that the surface
+        does not spread out: grad C points into the fluid there;
+      - div r < splashThreshold: a splash or isolated particle, no shift.
+
+    Departures from the papers, and why: the normal is that of the
+    renormalised concentration gradient, n ~ B^-1 grad C with
+    B = -sum_b V_b r_ab (x) grad_a W_ab (the first-order correction matrix
+    of Sun et al. 2017, whose trace is div r); the plain grad C would make
+    the projection remove the whole shift, B^-1 tilts the normal towards
+    the surface's geometric one and leaves the tangential shift. Lind et al.
+    also keep a small normal part; we keep none. Only the density is
+    carried along: rho_a <- rho_a + grad rho_a . dr_a with
+    grad rho_a = sum_b V_b (rho_b - rho_a) grad_a W_ab (Lind et al.'s
+    Taylor correction, applied to rho only, as the continuity equation is
+    the one that remembers positions; u is not corrected).
+
+Usage
+    \verbatim
+        shifting        Fickian;
+        FickianCoeffs
+        {
+            A                     2;    // 0 to 10
+            freeSurfaceThreshold  1.5;  // div r; 2D 1.5, 3D 2.75
+            splashThreshold       0.5;  // div r; 2D 0.5, 3D 0.75
+            tensileCoeff          0;    // R, 0 to 1
+            tensileExponent       4;    // n, 1 to 8
+            maxShift              0.1;  // times dx, 0 to 0.5
+        }
+    \endverbatim
+
+    \table
+        Property             | Description                         | Required | Default value
+        A                    | Shifting coefficient, 0 to 10       | no       | 2
+        freeSurfaceThreshold | div r below which a particle is at the surface, 0 to nDim | no | 1.5 (2D), 2.75 (3D)
+        splashThreshold      | div r below which it is not shifted, 0 to freeSurfaceThreshold | no | 0.5 (2D), 0.75 (3D)
+        tensileCoeff         | R of Lind et al.'s term, 0 to 1     | no       | 0
+        tensileExponent      | n of Lind et al.'s term, 1 to 8     | no       | 4
+        maxShift             | Cap on one shift / dx, 0 to 0.5     | no       | 0.1
+    \endtable
+
+SourceFiles
+    FickianShifting.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleShiftings_Fickian_H
+#define particleShiftings_Fickian_H
+
+#include "particleShifting.H"
+#include "tensor.H"
+#include "vectorField.H"
+#include "scalarField.H"
+
+namespace Foam
+{
+namespace particleShiftings
+{
+
+class Fickian
+:
+    public particleShifting
+{
+public:
+
+    //- What one particle's neighbours sum to
+    struct sums
+    {
+        vector gradC = Zero;
+        vector gradRho = Zero;
+        tensor B = Zero;
+        scalar divr = 0;
+    };
+
+private:
+
+    const sphKernel& kernel_;
+    const label nDim_;
+    const scalar h_;
+    const scalar A_;
+    const scalar freeSurface_;
+    const scalar splash_;
+    const scalar R_;
+    const scalar n_;
+    const scalar maxShift_;
+
+    //- W(dx), the reference of the anti-clumping term
+    const scalar Wdx_;
+
+    //- The shifts and density changes, all computed before any is applied
+    vectorField dr_;
+    scalarField drho_;
+
+public:
+
+    TypeName("Fickian");
+
+    Fickian
+    (
+        const dictionary& dict,
+        const sphParameters& params,
+        const sphKernel& kernel
+    );
+
+    virtual bool active() const { return true; }
+
+    virtual scalar maxShift() const { return maxShift_; }
+
+    //- The sums of owned fluid particle a over its listed neighbours
+    sums sum(const sphParticles& P, const neighbourList& lists, const label a)
+        const;
+
+    //- The shift of a particle of velocity U with sums s over step dt
+    vector displacement(const sums& s, const vector& U, const scalar dt)
+        const;
+
+    virtual void shift
+    (
+        sphParticles& P,
+        const neighbourList& lists,
+        const scalar dt
+    );
+};
+
+} // End namespace particleShiftings
+} // End namespace Foam
+
+#endif
