@@ -8,6 +8,7 @@ License
 #include "FickianShifting.H"
 #include "sphCheck.H"
 #include "addToRunTimeSelectionTable.H"
+#include "PstreamReduceOps.H"
 
 namespace Foam
 {
@@ -155,7 +156,8 @@ void Foam::particleShiftings::Fickian::shift
     dr_.setSize(n);
     drho_.setSize(n);
 
-    #pragma omp parallel for schedule(dynamic, 256)
+    scalar largest = 0;
+    #pragma omp parallel for schedule(dynamic, 256) reduction(max: largest)
     for (label a = 0; a < n; ++a)
     {
         dr_[a] = Zero;
@@ -165,8 +167,10 @@ void Foam::particleShiftings::Fickian::shift
             const sums s(sum(P, lists, a));
             dr_[a] = displacement(s, P.U[a], dt);
             drho_[a] = s.gradRho & dr_[a];
+            largest = max(largest, mag(dr_[a]));
         }
     }
+    lastMax_ = returnReduce(largest, maxOp<scalar>());
 
     #pragma omp parallel for schedule(static)
     for (label a = 0; a < n; ++a)

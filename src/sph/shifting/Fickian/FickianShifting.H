@@ -115,6 +115,9 @@ private:
     //- W(dx), the reference of the anti-clumping term
     const scalar Wdx_;
 
+    //- The largest shift of the last pass, of all processors
+    scalar lastMax_ = 0;
+
     //- The shifts and density changes, all computed before any is applied
     vectorField dr_;
     scalarField drho_;
@@ -132,7 +135,10 @@ public:
 
     virtual bool active() const { return true; }
 
-    virtual scalar maxShift() const { return maxShift_; }
+    //- Twice the last pass's largest shift, at most the cap: the margin
+    //  of the lists' reach. The cap itself (0.1 dx of a half skin of
+    //  0.2 dx) rebuilt the lists three times as often in the dam break
+    virtual scalar maxShift() const { return min(maxShift_, 2*lastMax_); }
 
     //- The sums of owned fluid particle a over its listed neighbours
     sums sum(const sphParticles& P, const neighbourList& lists, const label a)

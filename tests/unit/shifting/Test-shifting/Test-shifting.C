@@ -192,7 +192,8 @@ int main(int argc, char* argv[])
 
     autoPtr<particleShifting> S(model("Fickian", dictionary()));
     SPH_CHECK(S->active());
-    SPH_CHECK_CLOSE(S->maxShift(), 0.1*dx, 1e-15);
+    // Nothing shifted yet: no margin for the lists
+    SPH_CHECK(S->maxShift() == 0);
 
     // Golden data on the perturbed block
     {
@@ -230,7 +231,7 @@ int main(int argc, char* argv[])
                 << " deviation " << worst << endl;
             SPH_CHECK(worst < 1e-9);
             // The pattern moves every interior particle
-            SPH_CHECK(scale[0] > 1e-2*S->maxShift());
+            SPH_CHECK(scale[0] > 1e-3*dx);
         }
     }
 
@@ -244,7 +245,9 @@ int main(int argc, char* argv[])
         Info<< "displaced in x: dr " << c[ax][0] << ' ' << c[ax][1]
             << "; in y: dr " << c[ay][0] << ' ' << c[ay][1] << " drho "
             << c[ay][2] << endl;
-        SPH_CHECK(c[ax][0] < 0 && mag(c[ax][1]) < 1e-6*mag(c[ax][0]));
+        // Along the displacement: in x up to the small y part that the
+        // volumes m/rho, which vary with y, give grad C (6e-3 of it)
+        SPH_CHECK(c[ax][0] < 0 && mag(c[ax][1]) < 0.02*mag(c[ax][0]));
         SPH_CHECK(c[ay][1] < 0 && mag(c[ay][0]) < 1e-6*mag(c[ay][1]));
         // The density follows the linear field: d rho/dy = -50, within the
         // first-order gradient's error on a lattice with one particle off
@@ -253,7 +256,7 @@ int main(int argc, char* argv[])
         // The bottom row over the floor: not pushed into the wall
         const label b = site(8, 0);
         Info<< "bottom row: dr " << c[b][0] << ' ' << c[b][1] << endl;
-        SPH_CHECK(c[b][1] > -1e-3*S->maxShift());
+        SPH_CHECK(c[b][1] > -1e-4*dx);
 
         // The splash particle and the walls stay where they are
         const label lone = P.size() - 1;
@@ -283,7 +286,7 @@ int main(int argc, char* argv[])
             << c[top][1] << nl << "displaced top particle untreated: dr "
             << plain[moved][0] << ' ' << plain[moved][1] << "; treated: "
             << c[moved][0] << ' ' << c[moved][1] << endl;
-        SPH_CHECK(plain[top][1] > 0.1*S->maxShift());
+        SPH_CHECK(plain[top][1] > 0.01*dx);
         SPH_CHECK(mag(c[top][1]) < 1e-6*plain[top][1]);
         SPH_CHECK(c[moved][0] < 0);
         SPH_CHECK(mag(c[moved][1]) < 0.2*mag(c[moved][0]));
@@ -296,7 +299,9 @@ int main(int argc, char* argv[])
         const label a = site(5, 5);
         displace(P, a, vector(0.2*dx, 0, 0));
         const List<FixedList<scalar, 3>> c(shifts(*S, P, 10));
-        SPH_CHECK_CLOSE(std::hypot(c[a][0], c[a][1]), S->maxShift(), 1e-12);
+        SPH_CHECK_CLOSE(std::hypot(c[a][0], c[a][1]), 0.1*dx, 1e-12);
+        // The lists' margin: twice the last largest shift, capped
+        SPH_CHECK_CLOSE(S->maxShift(), 0.1*dx, 1e-15);
     }
 
     return sphTest::summary("Test-shifting");
