@@ -6,8 +6,10 @@ License
 
 Description
     The hydrostatic start (the paper's eq. 13, any equation of state): each
-    particle gets p = rho0 |g| d below the free surface of its fluid column;
-    and the initial fluid height.
+    particle gets p = rho0 |g| d below the free surface of its fluid column,
+    the density of that pressure and the mass of that density on its
+    generated volume (m = rho V: a consistent start, the kernel sum of the
+    masses is the density); and the initial fluid height.
 
 \*---------------------------------------------------------------------------*/
 
@@ -101,7 +103,15 @@ void Foam::particleGenerator::hydrostatic
         const scalar depth = surface - (particles.x[i] & up);
         if (depth > 0)
         {
-            particles.rho[i] = eos.rho(eos.rho0()*gMag*depth);
+            // The mass follows the density (m = rho V on the generated
+            // volume V = m/rho0), so that the kernel sum of the masses is
+            // the density set here: SPH continuity keeps rho - sum m W of
+            // each particle, and a start with uniform masses froze the
+            // hydrostatic compression in as an excess pressure
+            // (1 + 2 g depth/c0^2; doc/validation.md, still tank)
+            const scalar rho = eos.rho(eos.rho0()*gMag*depth);
+            particles.m[i] *= rho/particles.rho[i];
+            particles.rho[i] = rho;
         }
     }
 }
