@@ -25,6 +25,7 @@ Description
 
 #include "pairSweep.H"
 #include "monaghanFlux.H"
+#include "correctedMonaghanFlux.H"
 #include "acousticRiemannFlux.H"
 #include "addToRunTimeSelectionTable.H"
 

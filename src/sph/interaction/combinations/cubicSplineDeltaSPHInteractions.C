@@ -42,3 +42,7 @@ makeSphInteraction(weaklyCompressible, cubicSpline, laminarArtificial, none, non
 makeSphInteraction(weaklyCompressible, cubicSpline, laminarArtificial, none, LennardJones, deltaSPH)
 makeSphInteraction(weaklyCompressible, cubicSpline, laminarArtificial, XSPH, none, deltaSPH)
 makeSphInteraction(weaklyCompressible, cubicSpline, laminarArtificial, XSPH, LennardJones, deltaSPH)
+
+// The default set with the kernel gradient correction in the pressure term
+// (Bonet & Lok 1999; doc/validation.md, still tank)
+makeSphInteraction(correctedWeaklyCompressible, cubicSpline, laminarArtificial, XSPH, LennardJones, deltaSPH)

@@ -66,6 +66,10 @@ void Foam::pairSweep
     // delta-SPH's hydrostatic correction follows this evaluation's gravity
     const DensityDiffusion densityDiffusion(densityDiffusion_, g);
     prepare(P);
+    if constexpr (Flux::needsCorrection)
+    {
+        flux_.correct(P, nbrs, kernel_);
+    }
     const UList<scalar>& invRho = invRho_;
     // The flux's per-evaluation constants and inputs, in Real
     const typename Flux::template evaluation<Real> flux
@@ -83,7 +87,7 @@ void Foam::pairSweep
         }
 
         const vector& ua = U[a];
-        const Real pA = flux.ofParticle(a);
+        const auto pA = flux.ofParticle(a);
         Real drho = 0;
         vec acc(Zero);
         vec dx(Zero);

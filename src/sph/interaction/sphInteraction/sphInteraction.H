@@ -27,7 +27,8 @@ Description
 
 Usage
     \verbatim
-        formulation weaklyCompressible;  // weaklyCompressible | Riemann
+        formulation weaklyCompressible;  // weaklyCompressible | Riemann |
+                                         // correctedWeaklyCompressible
         kernel      cubicSpline;
         viscosity   laminar;
         XSPH        { epsilon 0.03; }

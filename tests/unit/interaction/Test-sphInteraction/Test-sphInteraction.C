@@ -138,6 +138,9 @@ dictionary caseDict(const wordList& w)
     dictionary lj; lj.add("p1", 12); lj.add("p2", 6); d.add("LennardJonesCoeffs", lj);
     d.add("densityDiffusion", w[5]);
     dictionary dd; dd.add("delta", 0.1); d.add("deltaSPHCoeffs", dd);
+    // the whole scene is near a free surface: correct every particle
+    dictionary kgc; kgc.add("blendFrom", 0); kgc.add("blendTo", 1e-3);
+    d.add("correctedWeaklyCompressibleCoeffs", kgc);
     return d;
 }
 

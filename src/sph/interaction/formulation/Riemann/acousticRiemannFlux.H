@@ -63,6 +63,9 @@ struct acousticRiemannFlux
 {
     static constexpr bool withDensityDiffusion = false;
 
+    //- No kernel gradient correction to set before a sweep
+    static constexpr bool needsCorrection = false;
+
     //- Limiter slope (3: Zhang, Hu & Adams 2017)
     static constexpr scalar limiter = 3;
 

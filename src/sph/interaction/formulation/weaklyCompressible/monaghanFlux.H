@@ -43,6 +43,9 @@ struct monaghanFlux
 {
     static constexpr bool withDensityDiffusion = true;
 
+    //- No kernel gradient correction to set before a sweep
+    static constexpr bool needsCorrection = false;
+
     monaghanFlux(const dictionary&, const sphParameters&) {}
 
     //- One evaluation's inputs, in the pair arithmetic Real
