@@ -50,6 +50,9 @@ struct monaghanFlux
 {
     static constexpr bool withDensityDiffusion = true;
 
+    //- No kernel gradient correction to set before a sweep
+    static constexpr bool needsCorrection = false;
+
     //- Whether a fluid particle in tension keeps it in wall pairs
     const bool wallTension;
 
