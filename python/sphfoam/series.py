@@ -124,6 +124,57 @@ def rms_deviation(simT, simY, refT, refY, tmax=math.inf, shift=0.0, tmin=-math.i
                 and interp(t + shift, simT, simY) is not None])
 
 
+def solve(A, b):
+    """x with A x = b by Gaussian elimination with partial pivoting (A
+    small, square, lists of lists); None when A is singular"""
+    n = len(b)
+    M = [list(map(float, A[i])) + [float(b[i])] for i in range(n)]
+    for c in range(n):
+        piv = max(range(c, n), key=lambda r: abs(M[r][c]))
+        if M[piv][c] == 0:
+            return None
+        M[c], M[piv] = M[piv], M[c]
+        for r in range(c + 1, n):
+            f = M[r][c]/M[c][c]
+            for k in range(c, n + 1):
+                M[r][k] -= f*M[c][k]
+    x = [0.0]*n
+    for r in reversed(range(n)):
+        x[r] = (M[r][n] - sum(M[r][k]*x[k] for k in range(r + 1, n)))/M[r][r]
+    return x
+
+
+def harmonic_fit(ts, ys, omega, harmonics=2):
+    """Least-squares fit of y = c + sum_n (a_n cos n omega t + b_n sin n omega t),
+    n = 1..harmonics, to the samples: the amplitudes [A_1, A_2, ...],
+    A_n = sqrt(a_n^2 + b_n^2), and the mean c. A wave of height H has A_1 =
+    H/2 whatever its crest-trough asymmetry (the second harmonic takes that)
+    and whatever the window's length (the fit, not a projection, so the
+    window need not hold whole periods); None for too few samples."""
+    m = 1 + 2*harmonics
+    if len(ts) < 2*m:
+        return None
+
+    def basis(t):
+        row = [1.0]
+        for n in range(1, harmonics + 1):
+            row += [math.cos(n*omega*t), math.sin(n*omega*t)]
+        return row
+
+    A = [[0.0]*m for _ in range(m)]
+    b = [0.0]*m
+    for t, y in zip(ts, ys):
+        row = basis(t)
+        for i in range(m):
+            b[i] += row[i]*y
+            for j in range(m):
+                A[i][j] += row[i]*row[j]
+    x = solve(A, b)
+    if x is None:
+        return None
+    return [math.hypot(x[2*n - 1], x[2*n]) for n in range(1, harmonics + 1)], x[0]
+
+
 def sample_std(values):
     """Standard deviation with n - 1 (nan for fewer than two values)"""
     if len(values) < 2:

@@ -188,3 +188,28 @@ def test_largest_rise_over_an_earlier_minimum():
 def test_joined_drops_the_overlap_of_a_restart():
     parts = [[(0.0, 'a'), (1.0, 'b'), (2.0, 'c')], [(1.5, 'x'), (2.0, 'y'), (3.0, 'z')]]
     assert s.joined(parts) == [(0.0, 'a'), (1.0, 'b'), (2.0, 'c'), (3.0, 'z')]
+
+
+# harmonic_fit -------------------------------------------------------------------
+
+def test_harmonic_fit_recovers_a_stokes_like_wave_over_a_partial_window():
+    # 1.07 periods (the Biesel test's window), a second harmonic: the fit
+    # reads 2 A_1 = H exactly
+    w = 2*math.pi/1.028
+    ts = [2.4 + 0.001*i for i in range(1101)]
+    ys = [0.003 + 0.0125*math.cos(w*t - 0.4) + 0.0025*math.cos(2*(w*t - 0.4))
+          for t in ts]
+    (a1, a2), mean = s.harmonic_fit(ts, ys, w)
+    assert a1 == pytest.approx(0.0125, abs=1e-12)
+    assert a2 == pytest.approx(0.0025, abs=1e-12)
+    assert mean == pytest.approx(0.003, abs=1e-12)
+    # A 5 mm spike on a crest moves max - min by 5 mm, the fit by < 0.1 mm
+    top = ys.index(max(ys))
+    ys[top] += 0.005
+    (b1, _), _ = s.harmonic_fit(ts, ys, w)
+    assert max(ys) - min(ys) > 2*a1 + 0.004
+    assert abs(2*b1 - 2*a1) < 1e-4
+
+
+def test_harmonic_fit_too_few_samples_is_none():
+    assert s.harmonic_fit([0.0, 1.0], [0.0, 1.0], 1.0) is None

@@ -107,6 +107,7 @@ void Foam::sphCloud::setEquationOfState()
     eos_ = equationOfState::New(dict_, params_);
     params_.rho0 = eos_->rho0();
     params_.c0 = eos_->c0();
+    params_.eosExponent = eos_->exponent();
 }
 
 

@@ -53,6 +53,10 @@ struct sphParameters
 
     //- Reference speed of sound (of the equation of state)
     scalar c0 = 0;
+
+    //- Exponent gamma of the equation of state p = B((rho/rho0)^gamma - 1)
+    //  (1: linear, the gamma -> 1 form): c(rho)^2 = c0^2 (rho/rho0)^(gamma-1)
+    scalar eosExponent = 1;
 };
 
 } // End namespace Foam

@@ -51,6 +51,7 @@ public:
     virtual scalar p(const scalar rho) const;
     virtual scalar rho(const scalar p) const;
     virtual scalar c(const scalar rho) const;
+    virtual scalar exponent() const { return gamma_; }
     virtual void pressure(const UList<scalar>& rho, UList<scalar>& p) const;
 
     //- B/rho0 ((r^(gamma-1) - 1)/(gamma - 1) + 1/r - 1), r = rho/rho0

@@ -129,6 +129,11 @@ public:
     //  kinetic and potential energy it is what the inviscid scheme
     //  conserves (cloudStatistics' energy column)
     virtual scalar elasticEnergy(const scalar rho) const = 0;
+
+    //- gamma of p = B((rho/rho0)^gamma - 1), B = rho0 c0^2/gamma, so that
+    //  c^2 = c0^2 (rho/rho0)^(gamma - 1): delta-SPH's hydrostatic density
+    //  gradient rho g/c^2 needs it (the linear form is gamma = 1)
+    virtual scalar exponent() const = 0;
 };
 
 } // End namespace Foam

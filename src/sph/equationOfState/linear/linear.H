@@ -47,6 +47,7 @@ public:
     virtual scalar p(const scalar rho) const { return c02_*(rho - rho0_); }
     virtual scalar rho(const scalar p) const { return rho0_ + p/c02_; }
     virtual scalar c(const scalar) const { return c0_; }
+    virtual scalar exponent() const { return 1; }
     virtual void pressure(const UList<scalar>& rho, UList<scalar>& p) const;
 
     //- c0^2 (ln r + 1/r - 1), r = rho/rho0

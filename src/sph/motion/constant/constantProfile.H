@@ -8,7 +8,8 @@ Class
     Foam::sphMotionProfiles::constant
 
 Description
-    A constant s (Function1 types constant, zero, one): derivative 0.
+    A constant s (Function1 types constant, zero, one): derivative and second
+    derivative 0.
 
 SourceFiles
     constantProfile.C
@@ -40,6 +41,7 @@ public:
     virtual scalar value(const scalar) const { return value_; }
 
     virtual scalar derivative(const scalar) const { return 0; }
+    virtual scalar secondDerivative(const scalar) const { return 0; }
 };
 
 } // End namespace sphMotionProfiles

@@ -24,6 +24,18 @@ Description
 
     Any other type stops with a FatalIOError listing these.
 
+    The second derivative (the wall acceleration of Adami's wall pressure
+    and of the probes) is exact where s is smooth: 0 (constant),
+    sum c_i e_i (e_i - 1) t^(e_i - 2) (polynomial), the product rule
+    (sine). A piecewise-linear table has no bounded second derivative: its
+    exact one is a sum of impulses, the slope jump at each knot. The table
+    spreads each impulse over the knot's window, from the middle of the
+    segment before to the middle of the segment after (the window
+    (t_{i+1} - t_{i-1})/2): the velocity change across the window is the
+    slope jump, and |d2s/dt2| <= slope jump/window. A finite difference of
+    the velocity over a short e would give 0 between knots and
+    slope jump/(2 e) within e of one.
+
 Usage
     Any Function1 entry of a supported type, e.g.
     \verbatim
@@ -95,6 +107,9 @@ public:
 
     //- ds/dt(t), exact
     virtual scalar derivative(const scalar t) const = 0;
+
+    //- d2s/dt2(t): exact for smooth profiles, bounded for tables
+    virtual scalar secondDerivative(const scalar t) const = 0;
 };
 
 } // End namespace Foam

@@ -64,3 +64,19 @@ Foam::scalar Foam::sphMotionProfiles::polynomial::derivative(const scalar t) con
     }
     return ds;
 }
+
+
+Foam::scalar
+Foam::sphMotionProfiles::polynomial::secondDerivative(const scalar t) const
+{
+    scalar d2s = 0;
+    for (const auto& c : coeffs_)
+    {
+        const scalar e = c.second();
+        if (e != 0 && e != 1)
+        {
+            d2s += c.first()*e*(e - 1)*Foam::pow(t, e - 2);
+        }
+    }
+    return d2s;
+}

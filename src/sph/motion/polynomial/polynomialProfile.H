@@ -9,7 +9,8 @@ Class
 
 Description
     OpenFOAM's polynomial Function1, s = sum_i c_i t^e_i (real exponents),
-    with ds/dt = sum_i c_i e_i t^(e_i - 1).
+    with ds/dt = sum_i c_i e_i t^(e_i - 1) and
+    d2s/dt2 = sum_i c_i e_i (e_i - 1) t^(e_i - 2).
 
 Usage
     \verbatim
@@ -48,6 +49,7 @@ public:
     virtual scalar value(const scalar t) const;
 
     virtual scalar derivative(const scalar t) const;
+    virtual scalar secondDerivative(const scalar t) const;
 };
 
 } // End namespace sphMotionProfiles

@@ -80,3 +80,33 @@ Foam::scalar Foam::sphMotionProfiles::sine::derivative(const scalar t) const
       + A*Foam::sin(phi)*scale_->derivative(t)
       + level_->derivative(t);
 }
+
+
+Foam::scalar
+Foam::sphMotionProfiles::sine::secondDerivative(const scalar t) const
+{
+    const scalar twoPi = Foam::constant::mathematical::twoPi;
+    const scalar f = frequency_->value(t);
+    const scalar df = frequency_->derivative(t);
+    const scalar phi = twoPi*f*(t - t0_);
+    const scalar dphi = twoPi*(df*(t - t0_) + f);
+    const scalar d2phi =
+        twoPi*(frequency_->secondDerivative(t)*(t - t0_) + 2*df);
+
+    const scalar A = amplitude_->value(t);
+    const scalar dA = amplitude_->derivative(t);
+    const scalar S = scale_->value(t);
+    const scalar dS = scale_->derivative(t);
+
+    const scalar G = A*S;
+    const scalar dG = dA*S + A*dS;
+    const scalar d2G =
+        amplitude_->secondDerivative(t)*S + 2*dA*dS
+      + A*scale_->secondDerivative(t);
+
+    const scalar sinPhi = Foam::sin(phi);
+    return
+        (d2G - G*dphi*dphi)*sinPhi
+      + (2*dG*dphi + G*d2phi)*Foam::cos(phi)
+      + level_->secondDerivative(t);
+}

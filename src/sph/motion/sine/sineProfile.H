@@ -14,6 +14,16 @@ Description
         ds/dt = (A' sin(phi) + A cos(phi) phi') S + A sin(phi) S' + L'
         phi'  = 2 pi (f' (t - t0) + f)
 
+    and second derivative, with G = A S:
+
+        d2s/dt2 = G'' sin(phi) + (2 G' phi' + G phi'') cos(phi)
+                - G phi'^2 sin(phi) + L''
+        G'  = A' S + A S',   G'' = A'' S + 2 A' S' + A S''
+        phi'' = 2 pi (f'' (t - t0) + 2 f')
+
+    (a table A, f, S or L enters with its own bounded second derivative,
+    motionProfile.H). For constant A, f, S: -A S (2 pi f)^2 sin(phi).
+
     amplitude A, frequency f, scale S and level L are profiles (numbers or
     any supported type); t0 defaults to 0, scale to 1, level to 0 (v1912
     requires scale and level; they are optional here).
@@ -55,6 +65,7 @@ public:
     virtual scalar value(const scalar t) const;
 
     virtual scalar derivative(const scalar t) const;
+    virtual scalar secondDerivative(const scalar t) const;
 };
 
 } // End namespace sphMotionProfiles

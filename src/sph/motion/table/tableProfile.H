@@ -15,6 +15,19 @@ Description
     derivative is 0 (clamp, warn, error), or the table repeats
     (outOfBounds repeat).
 
+    The second derivative is bounded (motionProfile.H): the slope jump at
+    knot k spread over the window from the middle of segment k-1 to the
+    middle of segment k, i.e. the velocity interpolated linearly between
+    the segment middles:
+
+        d2s/dt2 = (sigma_k - sigma_{k-1})/((t_{k+1} - t_{k-1})/2)
+
+    with sigma_k the slope of segment k: the usual three-point second
+    difference of the knots, |d2s/dt2| <= slope jump/shortest adjacent
+    segment. Past an end of the table (clamp) the slope is 0 over a mirror
+    of the end segment, so the impulse of starting and stopping is kept;
+    with outOfBounds repeat the segments wrap around.
+
 Usage
     \verbatim
         displacement table ((0 0) (0.5 0.02) (1 0.08) (2 0.1));
@@ -54,6 +67,14 @@ class table
     scalarField s_;
     bool repeat_;
 
+    //- Window edges (segment middles, with the end or wrapped segments)
+    //  and the constant second derivative between consecutive edges
+    scalarField edges_;
+    scalarField accel_;
+
+    //- Fill edges_ and accel_ from the knots
+    void setAccelerations();
+
 public:
 
     TypeName("table");
@@ -63,6 +84,7 @@ public:
     virtual scalar value(const scalar t) const;
 
     virtual scalar derivative(const scalar t) const;
+    virtual scalar secondDerivative(const scalar t) const;
 };
 
 } // End namespace sphMotionProfiles

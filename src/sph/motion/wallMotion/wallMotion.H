@@ -128,14 +128,14 @@ public:
         return displacement_[i].derivative(t);
     }
 
-    //- Acceleration of moving patch index i: a central difference of the
-    //  exact velocity, for measurements (wall pressure), not the motion
+    //- Acceleration of moving patch index i, for Adami's wall pressure
+    //  and the probes (not the motion): the profile's second derivative,
+    //  exact for smooth profiles, bounded for tables (motionProfile.H).
+    //  Not a finite difference of the velocity: across a table's knot
+    //  that gives slope jump/(2 e), some 1e4 m/s^2 for e = 1e-6 s
     vector acceleration(const label i, const scalar t) const
     {
-        const scalar e = 1e-6;
-        return
-            (derivative(i, t + e) - derivative(i, t - e))/(2*e)
-           *direction_[i];
+        return displacement_[i].secondDerivative(t)*direction_[i];
     }
 };
 

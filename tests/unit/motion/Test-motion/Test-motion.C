@@ -14,6 +14,12 @@ Description
       A 2 pi f cos(2 pi f (t - t0)); with a table amplitude (a ramp) the
       product rule against a central difference of the value
     - constant: derivative 0
+    - second derivatives (the wall acceleration of Adami and the probes):
+      sine -A (2 pi f)^2 sin(2 pi f (t - t0)), polynomial analytic,
+      constant 0; a table the three-point second difference of its knots
+      on the windows between segment middles (hand-computed values, the
+      bound slope jump/segment), where the old central difference of the
+      velocity over 1e-6 s gives 0 between knots and 1e5 at one
     - an unsupported type (square) is a FatalIOError listing the supported
 
 \*---------------------------------------------------------------------------*/
@@ -61,6 +67,44 @@ int main()
         autoPtr<motionProfile> sr(motionProfile::New("s", r));
         SPH_CHECK_CLOSE(sr->derivative(3.5), 0.1, 1e-12);
         SPH_CHECK_CLOSE(sr->derivative(5.5), -0.1, 1e-12);
+
+        // Second derivative, by hand: slopes 0.1 on (0, 1), -0.1 on (1, 3),
+        // 0 outside; segment middles 0.5 and 2, mirrored ends -0.5 and 4:
+        // windows [-0.5, 0.5): 0.1/1, [0.5, 2): -0.2/1.5, [2, 4): 0.1/2
+        const scalar e = 1e-6;
+        const scalar oldAtKnot = (s->derivative(1 + e) - s->derivative(1 - e))/(2*e);
+        Info<< "table d2s/dt2 at the knot t = 1: " << s->secondDerivative(1)
+            << " (old central difference: " << oldAtKnot << ")" << endl;
+        SPH_CHECK_CLOSE(s->secondDerivative(-0.2), 0.1, 1e-14);
+        SPH_CHECK_CLOSE(s->secondDerivative(0.3), 0.1, 1e-14);
+        SPH_CHECK_CLOSE(s->secondDerivative(1.0), -0.2/1.5, 1e-14);
+        SPH_CHECK_CLOSE(s->secondDerivative(1.7), -0.2/1.5, 1e-14);
+        SPH_CHECK_CLOSE(s->secondDerivative(2.5), 0.05, 1e-14);
+        SPH_CHECK_CLOSE(s->secondDerivative(4.5), 0, 1e-14);
+        SPH_CHECK_CLOSE(s->secondDerivative(-0.7), 0, 1e-14);
+
+        // Bounded by the slope jump over the shorter adjacent segment, and
+        // the velocity change across the table is its integral (here 0)
+        scalar aMax = 0;
+        scalar dv = 0;
+        const label nt = 60000;
+        const scalar dt = 6.0/nt;
+        for (label k = 0; k < nt; ++k)
+        {
+            const scalar a = s->secondDerivative(-1 + (k + 0.5)*dt);
+            aMax = max(aMax, mag(a));
+            dv += a*dt;
+        }
+        Info<< "table max |d2s/dt2| " << aMax << ", integral " << dv << endl;
+        SPH_CHECK(aMax <= 0.2/1 + 1e-14);
+        SPH_CHECK_CLOSE(dv, 0, 1e-12);
+
+        // Repeat: slopes wrap (period 3): middles -1, 0.5, 2, 3.5
+        SPH_CHECK_CLOSE(sr->secondDerivative(0.2), 0.2/1.5, 1e-12);
+        SPH_CHECK_CLOSE(sr->secondDerivative(1.0), -0.2/1.5, 1e-12);
+        SPH_CHECK_CLOSE(sr->secondDerivative(2.5), 0.2/1.5, 1e-12);
+        SPH_CHECK_CLOSE(sr->secondDerivative(3.2), 0.2/1.5, 1e-12);
+        SPH_CHECK_CLOSE(sr->secondDerivative(-1.1), -0.2/1.5, 1e-12);
     }
 
     // csvFile and tableFile: the same segment slopes, read from files
@@ -108,6 +152,7 @@ int main()
         {
             SPH_CHECK_CLOSE(s->value(t), 0.1*t*t - 0.01*t*t*t + 0.5, 1e-14);
             SPH_CHECK_CLOSE(s->derivative(t), 0.2*t - 0.03*t*t, 1e-14);
+            SPH_CHECK_CLOSE(s->secondDerivative(t), 0.2 - 0.06*t, 1e-14);
         }
     }
 
@@ -131,6 +176,12 @@ int main()
                 s->derivative(t),
                 0.05*twoPi*1.2*Foam::cos(twoPi*1.2*(t - 0.2)), 1e-13
             );
+            // -omega^2 (S/2) sin(omega (t - t0)), exactly
+            SPH_CHECK_CLOSE
+            (
+                s->secondDerivative(t),
+                -sqr(twoPi*1.2)*0.05*Foam::sin(twoPi*1.2*(t - 0.2)), 1e-13
+            );
         }
         // Piston from rest: amplitude = level = S/2, t0 = T/4
         const dictionary p
@@ -144,6 +195,8 @@ int main()
         autoPtr<motionProfile> sp(motionProfile::New("s", p));
         SPH_CHECK_CLOSE(sp->value(0), 0, 1e-15);
         SPH_CHECK_CLOSE(sp->derivative(0), 0, 1e-15);
+        // The largest acceleration of the stroke, (2 pi/T)^2 S/2, at t = 0
+        SPH_CHECK_CLOSE(sp->secondDerivative(0), sqr(twoPi*1.25)*0.04, 1e-13);
 
         // Ramped amplitude: product rule against a central difference
         const dictionary r
@@ -164,6 +217,20 @@ int main()
                 (sr->value(t + e) - sr->value(t - e))/(2*e), 1e-7
             );
         }
+        // Second derivative by the product rule on the table's own:
+        // A = 0.05 t, A' = 0.05, A'' = 0.025 on [-1, 1), -0.025 on [1, 3)
+        const scalar w = twoPi*0.8;
+        for (const scalar t : {0.3, 0.77, 1.5})
+        {
+            const scalar A2 = t < 1 ? 0.025 : -0.025;
+            SPH_CHECK_CLOSE
+            (
+                sr->secondDerivative(t),
+                A2*Foam::sin(w*t) + 2*0.05*w*Foam::cos(w*t)
+              - 0.05*t*w*w*Foam::sin(w*t),
+                1e-13
+            );
+        }
     }
 
     // Constant
@@ -172,6 +239,7 @@ int main()
         autoPtr<motionProfile> s(motionProfile::New("s", d));
         SPH_CHECK_CLOSE(s->value(1), 0.3, 1e-15);
         SPH_CHECK_CLOSE(s->derivative(1), 0, 1e-15);
+        SPH_CHECK_CLOSE(s->secondDerivative(1), 0, 1e-15);
     }
 
     // Unsupported type

@@ -13,17 +13,33 @@ Description
     own density dissipation). Continuity alone lets the density of
     weakly compressible SPH drift into high-frequency noise that grows into
     spurious pressures, worst after impacts. Molteni & Colagrossi (2009)
-    add a diffusive term, here with the hydrostatic correction of Fourtakas
-    et al. (2019) so that the still-water density gradient is not diffused
-    away:
+    add a diffusive term, here with a hydrostatic correction in the spirit
+    of Fourtakas et al. (2019) so that the still-water density gradient is
+    not diffused away:
 
         drho_a/dt += delta h c0 sum_b psi_ab . grad_a W_ab m_b/rho_b
         psi_ab     = 2 (rho_b - rho_a - rhoH_ba) (x_b - x_a)/|x_ab|^2
-        rhoH_ba    = rho0 g.(x_b - x_a)/c0^2
+        rhoH_ba    = (kappa_a + kappa_b)/2 g.(x_b - x_a)
+        kappa      = rho/c(rho)^2 = (rho0/c0^2) (rho/rho0)^(2 - gamma)
 
-    (the hydrostatic density difference of the linearised equation of
-    state), over fluid neighbours only: wall particles keep their
-    continuity density. delta = 0.1 is the usual choice; none costs nothing.
+    over fluid neighbours only: wall particles keep their continuity
+    density. delta = 0.1 is the usual choice; none costs nothing.
+
+    Why this rhoH. In still water dp = rho g.dx and dp = c(rho)^2 drho, so
+    drho = kappa g.dx: rhoH_ba is the trapezoidal rule for that integral
+    between a and b, which for Tait (and for the linear form, gamma = 1)
+    is exact to O((g |x_ab|/c^2)^3), some 1e-10 rho at tutorial scales.
+    The earlier rhoH_ba = rho0 g.(x_b - x_a)/c0^2 is the linear equation of
+    state at rho0: for Tait it misses the gradient by the factor
+    (rho/rho0)^(2-gamma), 5 % at 1 % compression, which diffuses the still
+    column's density and drives a pressure drift. Fourtakas et al. write
+    rhoH with the inverse Tait equation and the depth below the free
+    surface, rho0 [(1 + rho0 g z_ab/B)^(1/gamma) - 1]: exact from the
+    surface down, but a pow per pair and not antisymmetric in a, b. The
+    pair mean of kappa is antisymmetric (the term conserves mass as the
+    original does), is exact everywhere in the column and costs a few
+    multiplications per pair (gamma 7 and 1 without pow); it follows the
+    run-time equation of state through its exponent gamma.
 
 Usage
     \verbatim
@@ -64,11 +80,19 @@ struct deltaSPH
     //- delta h c0
     scalar coeff_;
 
-    //- rho0/c0^2
-    scalar rho0OverC02_;
+    //- kappa at rho0: rho0/c0^2
+    scalar kappa0_;
 
-    //- rho0 g/c0^2: hydrostatic density gradient
-    vector rhoHGrad_;
+    //- rho0, 1/rho0 and the exponent gamma of the equation of state
+    scalar rho0_;
+    scalar invRho0_;
+    scalar gamma_;
+
+    //- 2 - gamma for the power of kappa(rho), an integer case or -99
+    label power_;
+
+    //- Gravity of this evaluation
+    vector g_;
 
     //- delta of deltaSPHCoeffs (default 0.1): the one place the keyword
     //  is read and checked (sphInteraction::New selects the loop without
@@ -84,18 +108,29 @@ struct deltaSPH
     deltaSPH(const dictionary& dict, const sphParameters& params)
     :
         coeff_(readDelta(dict)*params.h*params.c0),
-        rho0OverC02_(params.rho0/sqr(params.c0)),
-        rhoHGrad_(rho0OverC02_*params.g)
+        kappa0_(params.rho0/sqr(params.c0)),
+        rho0_(params.rho0),
+        invRho0_(1/params.rho0),
+        gamma_(params.eosExponent),
+        power_
+        (
+            gamma_ == 7 ? -5 : gamma_ == 1 ? 1 : gamma_ == 2 ? 0 : -99
+        ),
+        g_(params.g)
     {}
 
     //- The same term for the gravity g of this evaluation (a shaken
     //  tank's frame: g - a(t))
     deltaSPH(const deltaSPH& d, const vector& g)
     :
-        coeff_(d.coeff_),
-        rho0OverC02_(d.rho0OverC02_),
-        rhoHGrad_(rho0OverC02_*g)
-    {}
+        deltaSPH(d)
+    {
+        g_ = g;
+    }
+
+    //- kappa = rho/c(rho)^2 of a particle of density rho (1/rho: invRho)
+    template<class Real>
+    inline Real kappa(const Real rho, const Real invRho) const;
 
     //- Contribution to drho_a/dt; rab = x_a - x_b, F: grad_a W = F rab
     template<class Real>
