@@ -152,6 +152,7 @@ sphParameters parameters()
     p.c0 = c0;
     p.g = g;
     p.fluidHeight = 4*dx;
+    p.eosExponent = 7;      // the scene's p = B((rho/rho0)^7 - 1)
     return p;
 }
 
