@@ -232,6 +232,23 @@ struct correctedMonaghanFlux
             acc -=
                 (q.mb*(A.pOverRho2 + Real(pOverRho2_[b]))*q.F)*(A.L & q.rab);
         }
+
+        //- The same for a wall neighbour b (its own velocity in uab; the
+        //  wall model's is not used)
+        void addWall
+        (
+            const sphPairOf<Real>& q,
+            const particleTerm<Real>& A,
+            const label b,
+            const Real r,
+            const Vector<Real>& uab,
+            const Vector<Real>&,
+            Vector<Real>& acc,
+            Real& drho
+        ) const
+        {
+            add(q, A, b, r, uab, acc, drho);
+        }
     };
 };
 
