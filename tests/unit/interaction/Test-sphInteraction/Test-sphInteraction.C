@@ -424,7 +424,15 @@ int main(int argc, char* argv[])
         if (writing) mkDir(optDir);
         for (const option& o : options)
         {
-            const wordList w(parts(word(o.key)));
+            // The table key whose parts joined by '_' are o.key
+            word key;
+            for (const word& k : keys)
+            {
+                if (dataFile(dir, k).nameLessExt() == o.key) key = k;
+            }
+            SPH_CHECK(!key.empty());
+            if (key.empty()) continue;
+            const wordList w(parts(key));
             const sphParameters params(parameters());
             dictionary dict(caseDict(w));
             autoPtr<sphInteraction> Ioff(sphInteraction::New(dict, params, w[1], true));
