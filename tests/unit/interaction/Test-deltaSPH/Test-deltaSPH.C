@@ -149,7 +149,9 @@ int main()
             << now << " (the former linear term " << former << ')' << endl;
         SPH_CHECK(max(mag(without)) > 1e-3);
         SPH_CHECK(ratio < 1e-6);
-        SPH_CHECK(now < 1e-7);
+        // The trapezoidal rule's error: (2 - gamma)^2 (g dx/c0^2)^2/12 of
+        // the pair's difference, 1.3e-7 for Tait here
+        SPH_CHECK(now < 1e-6);
         SPH_CHECK(former > 1e-3);
     }
     return sphTest::summary("Test-deltaSPH");
