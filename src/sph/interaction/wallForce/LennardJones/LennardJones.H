@@ -25,8 +25,10 @@ Description
     - Adami: the extrapolated wall pressure keeps the fluid where it was
       generated, dx from the first layer; r0 = dx would make the force act
       under any compression and carry wall load no probe sees (up to
-      3 D/c0^2, 15 %, of the compression-borne load). Default 0.5 dx
-      (doc/validation.md: the MARIN sensor with r0 = 1, 0.75, 0.5 dx).
+      3 D/c0^2, 15 %, of the compression-borne load). Default 0.75 dx
+      (doc/validation.md: the MARIN sensor with r0 = 1, 0.75, 0.5 dx:
+      0.75 dx takes 60 % off the noise; at 0.5 dx a particle leaks
+      through the wall at t = 0.63 s, as with no guard).
     - dynamic (the paper's): the wall particles repel through their
       continuity pressure and the first fluid row settles about 2 dx from
       the first layer, so r0 = dx is already a guard below that gap; the
@@ -44,7 +46,7 @@ Usage
         wallForce             | LennardJones or none             | no       | LennardJones
         LennardJonesCoeffs/p1 | Repulsive exponent, 2 to 24      | no       | 12
         LennardJonesCoeffs/p2 | Attractive exponent, 1 to p1 - 1 | no       | 6
-        LennardJonesCoeffs/r0 | Range (m), > 0                   | no       | 0.5 dx (Adami), dx (dynamic)
+        LennardJonesCoeffs/r0 | Range (m), > 0                   | no       | 0.75 dx (Adami), dx (dynamic)
         LennardJonesCoeffs/D  | Strength (m^2/s^2), > 0          | no       | 5 g H
     \endtable
 
@@ -107,7 +109,7 @@ struct LennardJones
     )
     {
         const word wall(dict.getOrDefault<word>("wallBoundary", "dynamic"));
-        return (wall == "Adami" ? 0.5 : 1.0)*params.dx;
+        return (wall == "Adami" ? 0.75 : 1.0)*params.dx;
     }
 
     template<class Real>
