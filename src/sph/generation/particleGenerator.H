@@ -130,7 +130,8 @@ public:
         const vector& g,
         const scalar dx,
         const label nWallLayers,
-        const equationOfState& eos
+        const equationOfState& eos,
+        const bool consistentMasses
     );
 };
 

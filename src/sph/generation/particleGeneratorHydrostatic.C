@@ -7,9 +7,10 @@ License
 Description
     The hydrostatic start (the paper's eq. 13, any equation of state): each
     particle gets p = rho0 |g| d below the free surface of its fluid column,
-    the density of that pressure and the mass of that density on its
-    generated volume (m = rho V: a consistent start, the kernel sum of the
-    masses is the density); and the initial fluid height.
+    the density of that pressure and, with initialMasses consistent, the
+    mass of that density on its generated volume (m = rho V: the kernel sum
+    of the masses is the density; uniform, the default, keeps m = rho0 V);
+    and the initial fluid height.
 
 \*---------------------------------------------------------------------------*/
 
@@ -52,7 +53,8 @@ void Foam::particleGenerator::hydrostatic
     const vector& g,
     const scalar dx,
     const label nWallLayers,
-    const equationOfState& eos
+    const equationOfState& eos,
+    const bool consistentMasses
 )
 {
     const scalar gMag = mag(g);
@@ -110,7 +112,10 @@ void Foam::particleGenerator::hydrostatic
             // hydrostatic compression in as an excess pressure
             // (1 + 2 g depth/c0^2; doc/validation.md, still tank)
             const scalar rho = eos.rho(eos.rho0()*gMag*depth);
-            particles.m[i] *= rho/particles.rho[i];
+            if (consistentMasses)
+            {
+                particles.m[i] *= rho/particles.rho[i];
+            }
             particles.rho[i] = rho;
         }
     }

@@ -8,6 +8,7 @@ License
 #include "sphInitialState.H"
 #include "sphCloud.H"
 #include "particleGenerator.H"
+#include "sphCheck.H"
 #include "Time.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
@@ -116,10 +117,21 @@ void Foam::sphInitialState::hydrostatic
 {
     if (!restart_)
     {
+        // initialMasses consistent: m = rho V on the hydrostatic density
+        // (doc/validation.md, still tank); uniform (the default): m = rho0 V,
+        // which freezes the start's compression in as an excess pressure
+        // but keeps the default set stable at low c0 (stabilityMapQuick)
+        const bool consistent =
+            sphCheck::oneOf
+            (
+                cloud_.dict_, "initialMasses", {"uniform", "consistent"},
+                "uniform"
+            ) == "consistent";
         const sphParameters& params = cloud_.params_;
         particleGenerator::hydrostatic
         (
-            cloud_.particles_, g, params.dx, params.wallLayers, eos
+            cloud_.particles_, g, params.dx, params.wallLayers, eos,
+            consistent
         );
     }
 }
