@@ -39,6 +39,16 @@ def compare(specs, v, tmax):
     return runs
 
 
+def _save(fig, axes, output, dpi):
+    """Grid and legend on each of the axes, then the figure to output"""
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(output, dpi=dpi)
+    print('plot written to', output)
+
+
 def plot(runs, v, output):
     """The runs' front and height beside the experiments, written to output"""
     plt = pictures.pyplot()
@@ -55,12 +65,7 @@ def plot(runs, v, output):
             title='Surge front')
     ax2.set(xlabel='T = t sqrt(2g/a)', ylabel='H/(2a)', xlim=(0, 3.5), ylim=(0, 1.05),
             title='Residual column height')
-    for ax in (ax1, ax2):
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(output, dpi=110)
-    print('plot written to', output)
+    _save(fig, (ax1, ax2), output, 110)
 
 
 # The last of Koshizuka & Oka's points is at T = 3.096, Z = 3.62 a, just
@@ -103,9 +108,4 @@ def plot_paper(runs, v, output):
             title='Surge front')
     ax2.set(xlabel='t* = t sqrt(2g/a)', ylabel='H* = H/(2a)', xlim=(0, 3.5), ylim=(0, 1.05),
             title='Column height')
-    for ax in (ax1, ax2):
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(output, dpi=80)
-    print('plot written to', output)
+    _save(fig, (ax1, ax2), output, 80)

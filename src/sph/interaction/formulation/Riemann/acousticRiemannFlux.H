@@ -108,33 +108,41 @@ struct acousticRiemannFlux
 
     acousticRiemannFlux(const dictionary& dict, const sphParameters& params)
     :
+        acousticRiemannFlux(dict.optionalSubDict("RiemannCoeffs"), params, 0)
+    {}
+
+private:
+
+    //- From RiemannCoeffs (or the top level without it), read once
+    acousticRiemannFlux
+    (
+        const dictionary& coeffs,
+        const sphParameters& params,
+        int
+    )
+    :
         impedance(params.rho0*params.c0),
         c0(params.c0),
         rho0(params.rho0),
         wallPressureDissipation
         (
-            dict.optionalSubDict("RiemannCoeffs")
-           .getOrDefault<bool>("wallPressureDissipation", true)
+            coeffs.getOrDefault<bool>("wallPressureDissipation", true)
         ),
         wallDensityDissipation
         (
-            dict.optionalSubDict("RiemannCoeffs")
-           .getOrDefault<bool>("wallDensityDissipation", true)
+            coeffs.getOrDefault<bool>("wallDensityDissipation", true)
         ),
-        wallTension
-        (
-            dict.optionalSubDict("RiemannCoeffs")
-           .getOrDefault<bool>("wallTension", true)
-        ),
+        wallTension(coeffs.getOrDefault<bool>("wallTension", true)),
         wallDissipationModel
         (
             sphCheck::oneOf
             (
-                dict.optionalSubDict("RiemannCoeffs"),
-                "wallDissipationVelocity", {"own", "model"}, "own"
+                coeffs, "wallDissipationVelocity", {"own", "model"}, "own"
             ) == "model"
         )
     {}
+
+public:
 
     //- One evaluation's inputs, in the pair arithmetic Real
     template<class Real>
