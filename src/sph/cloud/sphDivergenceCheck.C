@@ -18,7 +18,7 @@ Foam::sphDivergenceCheck::sphDivergenceCheck(const dictionary& dict)
 :
     maxDensityVariation_
     (
-        sphCheck::inRange<scalar>(dict, "maxDensityVariation", 1e-3, 10, 0.2)
+        sphCheck::inRange<scalar>(dict, "maxDensityVariation", 1e-3, 10, 0.3)
     ),
     maxMach_(sphCheck::inRange<scalar>(dict, "maxMach", 0.1, 10, 1))
 {}

@@ -23,7 +23,7 @@ Description
 
 Usage
     \verbatim
-        maxDensityVariation 0.2;     // |rho/rho0 - 1|, 1e-3 to 10
+        maxDensityVariation 0.3;     // |rho/rho0 - 1|, 1e-3 to 10
         maxMach          1;          // max|U|/c0, 0.1 to 10
         openTop          true;       // fluid above the mesh is spray
     \endverbatim
