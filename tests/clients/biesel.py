@@ -18,14 +18,7 @@ import sys
 
 from sphfoam.csvio import read_sampled
 from sphfoam.series import harmonic_fit
-
-def wavenumber(omega, h, g=9.81):
-    k = omega**2/g
-    for _ in range(100):
-        f = g*k*math.tanh(k*h) - omega**2
-        df = g*math.tanh(k*h) + g*k*h/math.cosh(k*h)**2
-        k -= f/df
-    return k
+from sphfoam.waves import biesel_ratio, wavenumber
 
 def main(argv):
     csv, h, T, S, t0, t1 = argv[1], *map(float, argv[2:7])
@@ -40,7 +33,7 @@ def main(argv):
     omega = 2*math.pi/T
     k = wavenumber(omega, h)
     kh = k*h
-    ratio = 2*(math.cosh(2*kh) - 1)/(math.sinh(2*kh) + 2*kh)
+    ratio = biesel_ratio(kh)
     Hth = ratio*S
     (A1, A2), _ = harmonic_fit(ts, eta, omega)
     H = 2*A1

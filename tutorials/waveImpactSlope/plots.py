@@ -2,7 +2,8 @@
 """Piston motion (the paper's Fig. 6), wave gauges, slope pressures and wall
 forces of a run, from constant/sphProperties and postProcessing/.
 
-    plots.py      writes motion.png, gauges.png, forces.png"""
+    plots.py      writes motion.png, gauges.png, forces.png and prints the
+                  first stroke's wave against linear piston theory"""
 import math
 import re
 
@@ -11,6 +12,8 @@ matplotlib.use('Agg')
 import matplotlib.pyplot as plt
 
 from sphfoam.foamcase import function_object_columns as csv  # restarts joined
+from sphfoam.series import harmonic_fit
+from sphfoam.waves import biesel_ratio, piston_height, wavenumber
 
 
 def entry(text, key):
@@ -47,6 +50,27 @@ ax.legend()
 ax.grid(alpha=0.3)
 fig.tight_layout()
 fig.savefig('gauges.png', dpi=80)
+
+# The piston's wave against linear wave-maker theory (Biesel's H/S plus the
+# evanescent modes at the gauge's distance from the piston's mean position
+# S/2): first-harmonic least-squares fit over the first stroke's period,
+# t = T/4 to 5T/4, before the slope's reflection is back. Only a guide here:
+# the tank is shorter than half a wavelength and S = 0.12 m makes H/L near
+# the breaking limit (doc/waveImpactSlope.md, "The piston's wave")
+H0 = float(re.search(r'^H\s+([^;]+);', props, re.M).group(1))
+kw = wavenumber(w, H0)
+t0, t1 = 0.25*T, 1.25*T
+print('piston wave: kh %.3f, H/L %.3f, Biesel H %.4f m; first harmonic over '
+      '%.3f-%.3f s' % (kw*H0, biesel_ratio(kw*H0)*S*kw/(2*math.pi),
+                       biesel_ratio(kw*H0)*S, t0, t1))
+for i, c in enumerate(k for k in g if k != 't'):
+    x = float(re.search(r'at \(([^ ]+) ', gc[i + 1]).group(1))
+    sel = [j for j, t in enumerate(g['t']) if t0 <= t <= t1]
+    fit = harmonic_fit([g['t'][j] for j in sel], [g[c][j] for j in sel], w)
+    if fit:
+        Hth = piston_height(x - 0.5*S, H0, w, S)
+        print('  x = %.2f m: H1 %.4f m, linear theory %.4f m, ratio %.3f'
+              % (x, 2*fit[0][0], Hth, 2*fit[0][0]/Hth))
 
 f, _ = csv('forces')
 p, pc = csv('slopePressure')
