@@ -9,6 +9,9 @@ License
 #include "sphCheck.H"
 #include "addToRunTimeSelectionTable.H"
 #include "PstreamReduceOps.H"
+#include "cubicSpline.H"
+#include "wendlandC2.H"
+#include "quinticSpline.H"
 
 namespace Foam
 {
@@ -55,6 +58,7 @@ Foam::particleShiftings::Fickian::Fickian
     (
         params.dx*sphCheck::inRange<scalar>(dict, "maxShift", 0, 0.5, 0.1)
     ),
+    surfaceBand_(dict.getOrDefault<bool>("surfaceBand", true)),
     Wdx_(kernel.W(params.dx))
 {
     Info<< "shifting Fickian: A " << A_ << ", div r thresholds "
@@ -63,77 +67,146 @@ Foam::particleShiftings::Fickian::Fickian
     {
         Info<< ", anti-clumping R " << R_ << " n " << n_;
     }
-    Info<< ", at most " << maxShift_ << " m a step" << endl;
+    Info<< ", at most " << maxShift_ << " m a step";
+    if (surfaceBand_)
+    {
+        Info<< ", the band within the support of the surface tangential";
+    }
+    Info<< endl;
 }
 
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::particleShiftings::Fickian::sums
-Foam::particleShiftings::Fickian::sum
+Foam::vector Foam::particleShiftings::Fickian::surfaceNormal
 (
+    const tensor& B0,
+    const vector& gradC
+) const
+{
+    // The renormalised gradient's direction is the surface normal.
+    // A 2D lattice has no extent along the empty direction: B's row
+    // and column there are zero, and its inverse takes 1 there
+    tensor B = B0;
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (B[4*d] == 0)
+        {
+            B[4*d] = 1;
+        }
+    }
+    const scalar detB = det(B);
+    const vector n = mag(detB) > 1e-6 ? (inv(B) & gradC) : gradC;
+    const scalar magN = mag(n);
+    return magN > VSMALL ? n/magN : vector::zero;
+}
+
+
+template<class Shape>
+void Foam::particleShiftings::Fickian::sums
+(
+    const kernelEvaluator<Shape>& W,
+    const sphParticles& P,
+    const neighbourList& lists,
+    const scalar dt
+)
+{
+    // Every listed fluid particle, ghosts included: the second pass reads
+    // the surface flags and normals of its neighbours. An unlisted ghost
+    // has an empty list (div r 0) and is no owned particle's neighbour
+    const label nOwned = P.nOwned();
+    #pragma omp parallel for schedule(dynamic, 256)
+    for (label a = 0; a < P.size(); ++a)
+    {
+        divr_[a] = nDim_;
+        normal_[a] = Zero;
+        if (a < nOwned)
+        {
+            dr_[a] = Zero;
+            gradRho_[a] = Zero;
+        }
+        if (!P.isFluid(a))
+        {
+            continue;
+        }
+        vector gradC(Zero);
+        vector gradRho(Zero);
+        tensor B(Zero);
+        const scalar rhoa = P.rho[a];
+        const auto add = [&](const label b, const vector& rab, const scalar r2)
+        {
+            const scalar r = Foam::sqrt(r2);
+            const vector gW = W.gradFactor(r)*rab;
+            const scalar Vb = P.m[b]/P.rho[b];
+            const scalar tensile =
+                R_ > 0 ? 1 + R_*Foam::pow(W.W(r)/Wdx_, n_) : 1;
+            gradC += (Vb*tensile)*gW;
+            gradRho += (Vb*(P.rho[b] - rhoa))*gW;
+            B -= Vb*(rab*gW);
+        };
+        lists.forEachFluidNeighbour(a, P.x, add);
+        lists.forEachWallNeighbour(a, P.x, add);
+        divr_[a] = tr(B);
+        if (divr_[a] < freeSurface_)
+        {
+            normal_[a] = surfaceNormal(B, gradC);
+        }
+        if (a < nOwned)
+        {
+            dr_[a] = -(A_*h_*mag(P.U[a])*dt)*gradC;
+            gradRho_[a] = gradRho;
+        }
+    }
+}
+
+
+template<class Shape>
+Foam::vector Foam::particleShiftings::Fickian::displacement
+(
+    const kernelEvaluator<Shape>& W,
     const sphParticles& P,
     const neighbourList& lists,
     const label a
 ) const
 {
-    sums s;
-    const scalar rhoa = P.rho[a];
-    const auto add = [&](const label b, const vector& rab, const scalar r2)
-    {
-        const vector gW = kernel_.gradW(rab);
-        const scalar Vb = P.m[b]/P.rho[b];
-        const scalar tensile =
-            R_ > 0
-          ? 1 + R_*Foam::pow(kernel_.W(Foam::sqrt(r2))/Wdx_, n_)
-          : 1;
-        s.gradC += (Vb*tensile)*gW;
-        s.gradRho += (Vb*(P.rho[b] - rhoa))*gW;
-        s.B -= Vb*(rab*gW);
-    };
-    lists.forEachFluidNeighbour(a, P.x, add);
-    lists.forEachWallNeighbour(a, P.x, add);
-    s.divr = tr(s.B);
-    return s;
-}
-
-
-Foam::vector Foam::particleShiftings::Fickian::displacement
-(
-    const sums& s,
-    const vector& U,
-    const scalar dt
-) const
-{
-    if (s.divr < splash_)
+    if (divr_[a] < splash_)
     {
         return Zero;
     }
-    vector dr = -(A_*h_*mag(U)*dt)*s.gradC;
-
-    if (s.divr < freeSurface_)
+    vector dr = dr_[a];
+    if (divr_[a] < freeSurface_)
     {
-        // The renormalised gradient's direction is the surface normal.
-        // A 2D lattice has no extent along the empty direction: B's row
-        // and column there are zero, and its inverse takes 1 there
-        tensor B = s.B;
-        for (direction d = 0; d < vector::nComponents; ++d)
-        {
-            if (B[4*d] == 0)
+        dr -= (dr & normal_[a])*normal_[a];
+    }
+    else if (surfaceBand_)
+    {
+        // In the band when a surface particle is within the support; the
+        // normal is its surface neighbours' weighted by the kernel
+        bool band = false;
+        vector n(Zero);
+        lists.forEachFluidNeighbour
+        (
+            a, P.x,
+            [&](const label b, const vector&, const scalar r2)
             {
-                B[4*d] = 1;
+                if (divr_[b] < freeSurface_)
+                {
+                    band = true;
+                    n += W.W(Foam::sqrt(r2))*normal_[b];
+                }
             }
-        }
-        const scalar detB = det(B);
-        vector n = mag(detB) > 1e-6 ? (inv(B) & s.gradC) : s.gradC;
-        const scalar magN = mag(n);
-        if (magN > VSMALL)
+        );
+        if (band)
         {
+            const scalar magN = mag(n);
+            if (magN < VSMALL)
+            {
+                return Zero;
+            }
             n /= magN;
             dr -= (dr & n)*n;
         }
     }
-
     const scalar magDr = mag(dr);
     if (magDr > maxShift_)
     {
@@ -143,8 +216,10 @@ Foam::vector Foam::particleShiftings::Fickian::displacement
 }
 
 
-void Foam::particleShiftings::Fickian::shift
+template<class Shape>
+void Foam::particleShiftings::Fickian::shiftWith
 (
+    const kernelEvaluator<Shape>& W,
     sphParticles& P,
     const neighbourList& lists,
     const scalar dt
@@ -153,21 +228,25 @@ void Foam::particleShiftings::Fickian::shift
     // Every owned fluid particle's shift from the positions the step left,
     // then all applied: the result does not depend on the order
     const label n = P.nOwned();
+    divr_.setSize(P.size());
+    normal_.setSize(P.size());
     dr_.setSize(n);
-    drho_.setSize(n);
+    gradRho_.setSize(n);
+
+    sums(W, P, lists, dt);
 
     scalar largest = 0;
     #pragma omp parallel for schedule(dynamic, 256) reduction(max: largest)
     for (label a = 0; a < n; ++a)
     {
-        dr_[a] = Zero;
-        drho_[a] = 0;
         if (P.isFluid(a) && magSqr(P.U[a]) > 0)
         {
-            const sums s(sum(P, lists, a));
-            dr_[a] = displacement(s, P.U[a], dt);
-            drho_[a] = s.gradRho & dr_[a];
+            dr_[a] = displacement(W, P, lists, a);
             largest = max(largest, mag(dr_[a]));
+        }
+        else
+        {
+            dr_[a] = Zero;
         }
     }
     lastMax_ = returnReduce(largest, maxOp<scalar>());
@@ -178,8 +257,51 @@ void Foam::particleShiftings::Fickian::shift
         if (P.isFluid(a))
         {
             P.x[a] += dr_[a];
-            P.rho[a] += drho_[a];
+            P.rho[a] += gradRho_[a] & dr_[a];
         }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::particleShiftings::Fickian::shift
+(
+    sphParticles& P,
+    const neighbourList& lists,
+    const scalar dt
+)
+{
+    // The kernel's shape inlined, as in the pair loops (pairSweep): the
+    // virtual sphKernel calls cost 40 % of a cheap step
+    const word& shape = kernel_.type();
+    const scalar h = kernel_.h();
+    if (shape == sphKernels::cubicSpline::typeName())
+    {
+        shiftWith
+        (
+            kernelEvaluator<sphKernels::cubicSpline>(h, nDim_), P, lists, dt
+        );
+    }
+    else if (shape == sphKernels::wendlandC2::typeName())
+    {
+        shiftWith
+        (
+            kernelEvaluator<sphKernels::wendlandC2>(h, nDim_), P, lists, dt
+        );
+    }
+    else if (shape == sphKernels::quinticSpline::typeName())
+    {
+        shiftWith
+        (
+            kernelEvaluator<sphKernels::quinticSpline>(h, nDim_), P, lists, dt
+        );
+    }
+    else
+    {
+        FatalErrorInFunction
+            << "shifting Fickian has no inlined form of kernel " << shape
+            << exit(FatalError);
     }
 }
 

@@ -23,13 +23,25 @@ Description
 
     Free surface, detected by the divergence of the position,
     div r_a = -sum_b V_b r_ab . grad_a W_ab (nDim inside the fluid, about
-    half of it at a flat surface, 0 for a lone particle):
-      - div r >= freeSurfaceThreshold: the full shift (bulk fluid);
-      - splashThreshold <= div r < freeSurfaceThreshold: the particle is
-        near the surface and its shift loses its normal component,
-        dr <- (I - n n) dr (Lind et al. 2012 sec. 3.3), so that the surface
-        does not spread out: grad C points into the fluid there;
-      - div r < splashThreshold: a splash or isolated particle, no shift.
+    half of it at a flat surface, 0 for a lone particle). A first pass
+    finds every fluid particle's div r (the listed ghosts' too, from their
+    own lists: a parallel run needs no exchange), the second decides:
+      - div r < splashThreshold: a splash or isolated particle, no shift;
+      - div r < freeSurfaceThreshold: a surface particle, whose shift loses
+        its normal component, dr <- (I - n n) dr (Lind et al. 2012 sec.
+        3.3), so that the surface does not spread out: grad C points into
+        the fluid there;
+      - surfaceBand yes (default), a particle with a surface particle
+        within the kernel's support: the band below the surface (Sun,
+        Colagrossi, Marrone & Zhang 2017, Comput. Methods Appl. Mech. Eng.
+        315:25, sec. 2.4: every particle near the surface is treated). Its
+        kernel is truncated too (div r above the threshold, grad C
+        pointing into the fluid), and with the full shift the second and
+        third rows were pushed outwards: the water expanded and gained
+        energy (doc/validation.md, particle shifting). Its shift loses the
+        component along n = sum_s W_as n_s, the kernel-weighted mean of the
+        normals of its surface neighbours s (none if they cancel);
+      - otherwise (bulk fluid, or surfaceBand no): the full shift.
 
     Departures from the papers, and why: the normal is that of the
     renormalised concentration gradient, n ~ B^-1 grad C with
@@ -41,7 +53,10 @@ Description
     carried along: rho_a <- rho_a + grad rho_a . dr_a with
     grad rho_a = sum_b V_b (rho_b - rho_a) grad_a W_ab (Lind et al.'s
     Taylor correction, applied to rho only, as the continuity equation is
-    the one that remembers positions; u is not corrected).
+    the one that remembers positions; u is not corrected). Sun et al.
+    take the band's normal from the particle's own renormalised gradient;
+    deep in the band that gradient is small and the lattice's noise sets
+    its direction, the surface neighbours' normals do not depend on it.
 
 Usage
     \verbatim
@@ -54,6 +69,7 @@ Usage
             tensileCoeff          0;    // R, 0 to 1
             tensileExponent       4;    // n, 1 to 8
             maxShift              0.1;  // times dx, 0 to 0.5
+            surfaceBand           yes;  // treat the band below the surface
         }
     \endverbatim
 
@@ -65,6 +81,7 @@ Usage
         tensileCoeff         | R of Lind et al.'s term, 0 to 1     | no       | 0
         tensileExponent      | n of Lind et al.'s term, 1 to 8     | no       | 4
         maxShift             | Cap on one shift / dx, 0 to 0.5     | no       | 0.1
+        surfaceBand          | Tangential shift within the support of a surface particle | no | yes
     \endtable
 
 SourceFiles
@@ -79,6 +96,7 @@ SourceFiles
 #include "tensor.H"
 #include "vectorField.H"
 #include "scalarField.H"
+#include "kernelEvaluator.H"
 
 namespace Foam
 {
@@ -89,19 +107,6 @@ class Fickian
 :
     public particleShifting
 {
-public:
-
-    //- What one particle's neighbours sum to
-    struct sums
-    {
-        vector gradC = Zero;
-        vector gradRho = Zero;
-        tensor B = Zero;
-        scalar divr = 0;
-    };
-
-private:
-
     const sphKernel& kernel_;
     const label nDim_;
     const scalar h_;
@@ -111,6 +116,7 @@ private:
     const scalar R_;
     const scalar n_;
     const scalar maxShift_;
+    const bool surfaceBand_;
 
     //- W(dx), the reference of the anti-clumping term
     const scalar Wdx_;
@@ -118,9 +124,47 @@ private:
     //- The largest shift of the last pass, of all processors
     scalar lastMax_ = 0;
 
-    //- The shifts and density changes, all computed before any is applied
+    //- Per particle (owned and ghosts): div r, and the unit surface
+    //  normal of the particles below freeSurfaceThreshold (else zero)
+    scalarField divr_;
+    vectorField normal_;
+
+    //- Per owned particle: the unprojected shift, grad rho
     vectorField dr_;
-    scalarField drho_;
+    vectorField gradRho_;
+
+    //- The unit normal of a surface particle: its renormalised grad C
+    vector surfaceNormal(const tensor& B, const vector& gradC) const;
+
+    //- The first pass (sums over the neighbours) with kernel W inlined
+    template<class Shape>
+    void sums
+    (
+        const kernelEvaluator<Shape>& W,
+        const sphParticles& P,
+        const neighbourList& lists,
+        const scalar dt
+    );
+
+    //- The second pass: particle a's shift, projected and capped
+    template<class Shape>
+    vector displacement
+    (
+        const kernelEvaluator<Shape>& W,
+        const sphParticles& P,
+        const neighbourList& lists,
+        const label a
+    ) const;
+
+    //- Both passes and the move, with kernel W
+    template<class Shape>
+    void shiftWith
+    (
+        const kernelEvaluator<Shape>& W,
+        sphParticles& P,
+        const neighbourList& lists,
+        const scalar dt
+    );
 
 public:
 
@@ -139,14 +183,6 @@ public:
     //  of the lists' reach. The cap itself (0.1 dx of a half skin of
     //  0.2 dx) rebuilt the lists three times as often in the dam break
     virtual scalar maxShift() const { return min(maxShift_, 2*lastMax_); }
-
-    //- The sums of owned fluid particle a over its listed neighbours
-    sums sum(const sphParticles& P, const neighbourList& lists, const label a)
-        const;
-
-    //- The shift of a particle of velocity U with sums s over step dt
-    vector displacement(const sums& s, const vector& U, const scalar dt)
-        const;
 
     virtual void shift
     (

@@ -12,20 +12,26 @@ Description
 
     - Golden data: the lattice perturbed by 0.1 dx (a fixed pattern); the
       shift and density change of every fluid particle against
-      data/Fickian.dat (relative 1e-9 of the largest).
+      data/Fickian.dat (the defaults, the band below the surface treated)
+      and data/FickianNoBand.dat (surfaceBand no: the model before the
+      band, whose reference was written with the kernel's virtual calls),
+      relative 1e-9 of the largest.
     - A clean lattice with one interior particle displaced by 0.2 dx in x
       and one in y: each is pulled back towards its site, not sideways;
       the one displaced in y changes its density by grad rho . dr.
     - The flat top row: untreated (freeSurfaceThreshold 0) it is pushed
       out of the water (dr_y > 0), the default removes the normal part;
       a displaced top-row particle keeps its tangential pull back.
+    - The second and third rows (truncated kernels, div r above the
+      threshold): surfaceBand no pushes them out of the water, the default
+      band treatment removes the normal part and keeps the tangential.
     - The bottom row next to the floor: not pushed into the wall.
     - A lone particle far off (splash): not shifted; walls never move.
     - A large dt: the shift is capped at maxShift dx.
     - none: inactive, nothing to add to the lists' reach.
 
-    Test-shifting DATA            compare with DATA/Fickian.dat
-    Test-shifting DATA -write     write the reference (a deliberate change)
+    Test-shifting DATA            compare with DATA/Fickian*.dat
+    Test-shifting DATA -write     write the references (a deliberate change)
 
 \*---------------------------------------------------------------------------*/
 
@@ -158,16 +164,56 @@ List<FixedList<scalar, 3>> read(const fileName& f)
     return List<FixedList<scalar, 3>>(rows);
 }
 
-void write(const fileName& f, const List<FixedList<scalar, 3>>& c)
+void write
+(
+    const fileName& f,
+    const List<FixedList<scalar, 3>>& c,
+    const string& what
+)
 {
     OFstream os(f);
     os.precision(17);
-    os  << "# Test-shifting reference of Fickian (defaults) on the perturbed"
-        << " block" << nl << "# particle dx dy drho" << nl;
+    os  << "# Test-shifting reference of Fickian (" << what.c_str()
+        << ") on the perturbed block" << nl << "# particle dx dy drho" << nl;
     forAll(c, i)
     {
         os << i << ' ' << c[i][0] << ' ' << c[i][1] << ' ' << c[i][2] << nl;
     }
+}
+
+// The shifts of S on the perturbed block against reference f
+void golden(particleShifting& S, const fileName& f)
+{
+    sphParticles P(scene(0.1));
+    const List<FixedList<scalar, 3>> c(shifts(S, P));
+    const List<FixedList<scalar, 3>> ref(read(f));
+    SPH_CHECK(ref.size() == c.size());
+    if (ref.size() != c.size())
+    {
+        return;
+    }
+    scalar scale[3] = {VSMALL, VSMALL, VSMALL};
+    forAll(ref, a)
+    {
+        for (label k = 0; k < 3; ++k)
+        {
+            scale[k] = max(scale[k], mag(ref[a][k]));
+        }
+    }
+    scalar worst = 0;
+    forAll(ref, a)
+    {
+        for (label k = 0; k < 3; ++k)
+        {
+            worst = max(worst, mag(c[a][k] - ref[a][k])/scale[k]);
+        }
+    }
+    Info<< f.name() << ": largest shift " << scale[0] << ", " << scale[1]
+        << " m, density change " << scale[2] << ", worst relative"
+        << " deviation " << worst << endl;
+    SPH_CHECK(worst < 1e-9);
+    // The pattern moves every interior particle
+    SPH_CHECK(scale[0] > 1e-3*dx);
 }
 
 } // End anonymous namespace
@@ -195,45 +241,21 @@ int main(int argc, char* argv[])
     // Nothing shifted yet: no margin for the lists
     SPH_CHECK(S->maxShift() == 0);
 
-    // Golden data on the perturbed block
+    // Golden data on the perturbed block: the defaults, and without the
+    // band (the reference of the model before it)
+    dictionary noBand;
+    noBand.add("surfaceBand", false);
+    autoPtr<particleShifting> N(model("Fickian", noBand));
+    if (writing)
     {
-        sphParticles P(scene(0.1));
-        const List<FixedList<scalar, 3>> c(shifts(*S, P));
-        const fileName f(dir/"Fickian.dat");
-        if (writing)
-        {
-            write(f, c);
-            Info<< "wrote " << f << endl;
-            return 0;
-        }
-        const List<FixedList<scalar, 3>> ref(read(f));
-        SPH_CHECK(ref.size() == c.size());
-        if (ref.size() == c.size())
-        {
-            scalar scale[3] = {VSMALL, VSMALL, VSMALL};
-            forAll(ref, a)
-            {
-                for (label k = 0; k < 3; ++k)
-                {
-                    scale[k] = max(scale[k], mag(ref[a][k]));
-                }
-            }
-            scalar worst = 0;
-            forAll(ref, a)
-            {
-                for (label k = 0; k < 3; ++k)
-                {
-                    worst = max(worst, mag(c[a][k] - ref[a][k])/scale[k]);
-                }
-            }
-            Info<< "golden: largest shift " << scale[0] << ", " << scale[1]
-                << " m, density change " << scale[2] << ", worst relative"
-                << " deviation " << worst << endl;
-            SPH_CHECK(worst < 1e-9);
-            // The pattern moves every interior particle
-            SPH_CHECK(scale[0] > 1e-3*dx);
-        }
+        sphParticles P(scene(0.1)), Q(scene(0.1));
+        write(dir/"Fickian.dat", shifts(*S, P), "defaults");
+        write(dir/"FickianNoBand.dat", shifts(*N, Q), "surfaceBand no");
+        Info<< "wrote " << dir/"Fickian*.dat" << endl;
+        return 0;
     }
+    golden(*S, dir/"Fickian.dat");
+    golden(*N, dir/"FickianNoBand.dat");
 
     // Displaced particles are pulled back, along the displacement
     {
@@ -291,6 +313,28 @@ int main(int argc, char* argv[])
         SPH_CHECK(c[moved][0] < 0);
         SPH_CHECK(mag(c[moved][1]) < 0.2*mag(c[moved][0]));
         SPH_CHECK(mag(c[moved][1]) < 0.2*plain[moved][1]);
+    }
+
+    // The band: the second and third rows on a clean lattice (no shift
+    // at all there unless the truncated kernel pushes them out)
+    {
+        sphParticles P0(scene(0));
+        const label second = site(6, ny - 2), third = site(6, ny - 3);
+        const label moved = site(12, ny - 2);
+        displace(P0, moved, vector(0.2*dx, 0, 0));
+        sphParticles P1(P0);
+        const List<FixedList<scalar, 3>> plain(shifts(*N, P0));
+        const List<FixedList<scalar, 3>> c(shifts(*S, P1));
+        Info<< "second / third row, surfaceBand no: dr_y " << plain[second][1]
+            << " / " << plain[third][1] << "; band: " << c[second][1] << " / "
+            << c[third][1] << nl << "displaced second-row particle, no band:"
+            << " dr " << plain[moved][0] << ' ' << plain[moved][1]
+            << "; band: " << c[moved][0] << ' ' << c[moved][1] << endl;
+        SPH_CHECK(plain[second][1] > 1e-3*dx);
+        SPH_CHECK(mag(c[second][1]) < 1e-6*plain[second][1]);
+        SPH_CHECK(mag(c[third][1]) <= 1e-6*mag(plain[third][1]) + VSMALL);
+        SPH_CHECK(c[moved][0] < 0);
+        SPH_CHECK(mag(c[moved][1]) < 0.2*mag(c[moved][0]));
     }
 
     // The cap
