@@ -59,6 +59,7 @@ Foam::particleShiftings::Fickian::Fickian
         params.dx*sphCheck::inRange<scalar>(dict, "maxShift", 0, 0.5, 0.1)
     ),
     surfaceBand_(dict.getOrDefault<bool>("surfaceBand", true)),
+    contactLine_(dict.getOrDefault<bool>("shiftContactLine", false)),
     Wdx_(kernel.W(params.dx))
 {
     Info<< "shifting Fickian: A " << A_ << ", div r thresholds "
@@ -71,6 +72,10 @@ Foam::particleShiftings::Fickian::Fickian
     if (surfaceBand_)
     {
         Info<< ", the band within the support of the surface tangential";
+    }
+    if (!contactLine_)
+    {
+        Info<< ", none at the contact line";
     }
     Info<< endl;
 }
@@ -174,7 +179,8 @@ Foam::vector Foam::particleShiftings::Fickian::displacement
         return Zero;
     }
     vector dr = dr_[a];
-    if (divr_[a] < freeSurface_)
+    bool nearSurface = divr_[a] < freeSurface_;
+    if (nearSurface)
     {
         dr -= (dr & normal_[a])*normal_[a];
     }
@@ -198,6 +204,7 @@ Foam::vector Foam::particleShiftings::Fickian::displacement
         );
         if (band)
         {
+            nearSurface = true;
             const scalar magN = mag(n);
             if (magN < VSMALL)
             {
@@ -205,6 +212,20 @@ Foam::vector Foam::particleShiftings::Fickian::displacement
             }
             n /= magN;
             dr -= (dr & n)*n;
+        }
+    }
+    if (nearSurface && !contactLine_)
+    {
+        // Where the surface meets a wall: no shift
+        bool wall = false;
+        lists.forEachWallNeighbour
+        (
+            a, P.x,
+            [&](const label, const vector&, const scalar) { wall = true; }
+        );
+        if (wall)
+        {
+            return Zero;
         }
     }
     const scalar magDr = mag(dr);

@@ -41,7 +41,12 @@ Description
         energy (doc/validation.md, particle shifting). Its shift loses the
         component along n = sum_s W_as n_s, the kernel-weighted mean of the
         normals of its surface neighbours s (none if they cancel);
-      - otherwise (bulk fluid, or surfaceBand no): the full shift.
+      - otherwise (bulk fluid, or surfaceBand no): the full shift;
+      - shiftContactLine no (default): a surface or band particle with a
+        wall particle within the support is not shifted. At the contact
+        line the wall fills the kernel's wall side, and the tangential
+        shift drew surface particles up the wall: the dam break's column
+        grew a meniscus 2 dx wide, 3 dx high by T = 3 (doc/validation.md).
 
     Departures from the papers, and why: the normal is that of the
     renormalised concentration gradient, n ~ B^-1 grad C with
@@ -70,6 +75,7 @@ Usage
             tensileExponent       4;    // n, 1 to 8
             maxShift              0.1;  // times dx, 0 to 0.5
             surfaceBand           yes;  // treat the band below the surface
+            shiftContactLine      no;   // shift where surface meets wall
         }
     \endverbatim
 
@@ -82,6 +88,7 @@ Usage
         tensileExponent      | n of Lind et al.'s term, 1 to 8     | no       | 4
         maxShift             | Cap on one shift / dx, 0 to 0.5     | no       | 0.1
         surfaceBand          | Tangential shift within the support of a surface particle | no | yes
+        shiftContactLine     | Shift surface and band particles next to a wall | no | no
     \endtable
 
 SourceFiles
@@ -117,6 +124,7 @@ class Fickian
     const scalar n_;
     const scalar maxShift_;
     const bool surfaceBand_;
+    const bool contactLine_;
 
     //- W(dx), the reference of the anti-clumping term
     const scalar Wdx_;

@@ -26,6 +26,9 @@ Description
       threshold): surfaceBand no pushes them out of the water, the default
       band treatment removes the normal part and keeps the tangential.
     - The bottom row next to the floor: not pushed into the wall.
+    - A side wall at the top-left corner: the surface and band particles
+      next to it are not shifted (shiftContactLine no, the default),
+      shifted with shiftContactLine yes.
     - A lone particle far off (splash): not shifted; walls never move.
     - A large dt: the shift is capped at maxShift dx.
     - none: inactive, nothing to add to the lists' reach.
@@ -335,6 +338,41 @@ int main(int argc, char* argv[])
         SPH_CHECK(mag(c[third][1]) <= 1e-6*mag(plain[third][1]) + VSMALL);
         SPH_CHECK(c[moved][0] < 0);
         SPH_CHECK(mag(c[moved][1]) < 0.2*mag(c[moved][0]));
+    }
+
+    // The contact line: a side wall left of the block's top rows
+    {
+        sphParticles P0(scene(0));
+        const scalar m = 1000*dx*dx;
+        for (label k = 0; k < 3; ++k)
+        {
+            for (label j = ny - 6; j < ny + 3; ++j)
+            {
+                const point x(-(k + 0.5)*dx, (j + 0.5)*dx, 0);
+                P0.append(x, Zero, 1000, m, sphParticles::WALL, 1);
+            }
+        }
+        const label corner = site(0, ny - 1), below = site(1, ny - 3);
+        const label away = site(8, ny - 1);
+        displace(P0, corner, vector(0.2*dx, 0, 0));
+        displace(P0, below, vector(0.2*dx, 0, 0));
+        displace(P0, away, vector(0.2*dx, 0, 0));
+        dictionary shifted;
+        shifted.add("shiftContactLine", true);
+        autoPtr<particleShifting> C(model("Fickian", shifted));
+        sphParticles P1(P0);
+        const List<FixedList<scalar, 3>> c(shifts(*S, P0));
+        const List<FixedList<scalar, 3>> free(shifts(*C, P1));
+        Info<< "contact line: corner dr " << c[corner][0] << ' '
+            << c[corner][1] << ", band below " << c[below][0] << ' '
+            << c[below][1] << "; shiftContactLine yes: " << free[corner][0]
+            << ' ' << free[corner][1] << ", " << free[below][0] << ' '
+            << free[below][1] << endl;
+        SPH_CHECK(c[corner][0] == 0 && c[corner][1] == 0);
+        SPH_CHECK(c[below][0] == 0 && c[below][1] == 0);
+        SPH_CHECK(mag(free[corner][0]) > 1e-3*dx && mag(free[below][0]) > 1e-3*dx);
+        // Away from the wall the surface keeps its tangential pull back
+        SPH_CHECK(c[away][0] < 0 && c[away][0] == free[away][0]);
     }
 
     // The cap
