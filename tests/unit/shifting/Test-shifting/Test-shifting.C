@@ -12,9 +12,11 @@ Description
 
     - Golden data: the lattice perturbed by 0.1 dx (a fixed pattern); the
       shift and density change of every fluid particle against
-      data/Fickian.dat (the defaults, the band below the surface treated)
-      and data/FickianNoBand.dat (surfaceBand no: the model before the
-      band, whose reference was written with the kernel's virtual calls),
+      data/Fickian.dat (the defaults: the band below the surface treated,
+      the block's bottom corners, where the surface meets the floor, not
+      shifted) and data/FickianNoBand.dat (surfaceBand no,
+      shiftContactLine yes: the model before both, whose reference was
+      written with the kernel's virtual calls),
       relative 1e-9 of the largest.
     - A clean lattice with one interior particle displaced by 0.2 dx in x
       and one in y: each is pulled back towards its site, not sideways;
@@ -248,12 +250,17 @@ int main(int argc, char* argv[])
     // band (the reference of the model before it)
     dictionary noBand;
     noBand.add("surfaceBand", false);
+    noBand.add("shiftContactLine", true);
     autoPtr<particleShifting> N(model("Fickian", noBand));
     if (writing)
     {
         sphParticles P(scene(0.1)), Q(scene(0.1));
         write(dir/"Fickian.dat", shifts(*S, P), "defaults");
-        write(dir/"FickianNoBand.dat", shifts(*N, Q), "surfaceBand no");
+        write
+        (
+            dir/"FickianNoBand.dat", shifts(*N, Q),
+            "surfaceBand no, shiftContactLine yes"
+        );
         Info<< "wrote " << dir/"Fickian*.dat" << endl;
         return 0;
     }
