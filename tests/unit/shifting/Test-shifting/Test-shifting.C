@@ -377,7 +377,8 @@ int main(int argc, char* argv[])
             << free[below][1] << endl;
         SPH_CHECK(c[corner][0] == 0 && c[corner][1] == 0);
         SPH_CHECK(c[below][0] == 0 && c[below][1] == 0);
-        SPH_CHECK(mag(free[corner][0]) > 1e-3*dx && mag(free[below][0]) > 1e-3*dx);
+        SPH_CHECK(mag(free[corner][0]) > 1e-3*dx);
+        SPH_CHECK(mag(free[below][0]) > 1e-3*dx);
         // Away from the wall the surface keeps its tangential pull back
         SPH_CHECK(c[away][0] < 0 && c[away][0] == free[away][0]);
     }
