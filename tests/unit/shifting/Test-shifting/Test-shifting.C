@@ -12,20 +12,31 @@ Description
 
     - Golden data: the lattice perturbed by 0.1 dx (a fixed pattern); the
       shift and density change of every fluid particle against
-      data/Fickian.dat (relative 1e-9 of the largest).
+      data/Fickian.dat (the defaults: the band below the surface treated,
+      the block's bottom corners, where the surface meets the floor, not
+      shifted) and data/FickianNoBand.dat (surfaceBand no,
+      shiftContactLine yes: the model before both, whose reference was
+      written with the kernel's virtual calls),
+      relative 1e-9 of the largest.
     - A clean lattice with one interior particle displaced by 0.2 dx in x
       and one in y: each is pulled back towards its site, not sideways;
       the one displaced in y changes its density by grad rho . dr.
     - The flat top row: untreated (freeSurfaceThreshold 0) it is pushed
       out of the water (dr_y > 0), the default removes the normal part;
       a displaced top-row particle keeps its tangential pull back.
+    - The second and third rows (truncated kernels, div r above the
+      threshold): surfaceBand no pushes them out of the water, the default
+      band treatment removes the normal part and keeps the tangential.
     - The bottom row next to the floor: not pushed into the wall.
+    - A side wall at the top-left corner: the surface and band particles
+      next to it are not shifted (shiftContactLine no, the default),
+      shifted with shiftContactLine yes.
     - A lone particle far off (splash): not shifted; walls never move.
     - A large dt: the shift is capped at maxShift dx.
     - none: inactive, nothing to add to the lists' reach.
 
-    Test-shifting DATA            compare with DATA/Fickian.dat
-    Test-shifting DATA -write     write the reference (a deliberate change)
+    Test-shifting DATA            compare with DATA/Fickian*.dat
+    Test-shifting DATA -write     write the references (a deliberate change)
 
 \*---------------------------------------------------------------------------*/
 
@@ -158,16 +169,56 @@ List<FixedList<scalar, 3>> read(const fileName& f)
     return List<FixedList<scalar, 3>>(rows);
 }
 
-void write(const fileName& f, const List<FixedList<scalar, 3>>& c)
+void write
+(
+    const fileName& f,
+    const List<FixedList<scalar, 3>>& c,
+    const string& what
+)
 {
     OFstream os(f);
     os.precision(17);
-    os  << "# Test-shifting reference of Fickian (defaults) on the perturbed"
-        << " block" << nl << "# particle dx dy drho" << nl;
+    os  << "# Test-shifting reference of Fickian (" << what.c_str()
+        << ") on the perturbed block" << nl << "# particle dx dy drho" << nl;
     forAll(c, i)
     {
         os << i << ' ' << c[i][0] << ' ' << c[i][1] << ' ' << c[i][2] << nl;
     }
+}
+
+// The shifts of S on the perturbed block against reference f
+void golden(particleShifting& S, const fileName& f)
+{
+    sphParticles P(scene(0.1));
+    const List<FixedList<scalar, 3>> c(shifts(S, P));
+    const List<FixedList<scalar, 3>> ref(read(f));
+    SPH_CHECK(ref.size() == c.size());
+    if (ref.size() != c.size())
+    {
+        return;
+    }
+    scalar scale[3] = {VSMALL, VSMALL, VSMALL};
+    forAll(ref, a)
+    {
+        for (label k = 0; k < 3; ++k)
+        {
+            scale[k] = max(scale[k], mag(ref[a][k]));
+        }
+    }
+    scalar worst = 0;
+    forAll(ref, a)
+    {
+        for (label k = 0; k < 3; ++k)
+        {
+            worst = max(worst, mag(c[a][k] - ref[a][k])/scale[k]);
+        }
+    }
+    Info<< f.name() << ": largest shift " << scale[0] << ", " << scale[1]
+        << " m, density change " << scale[2] << ", worst relative"
+        << " deviation " << worst << endl;
+    SPH_CHECK(worst < 1e-9);
+    // The pattern moves every interior particle
+    SPH_CHECK(scale[0] > 1e-3*dx);
 }
 
 } // End anonymous namespace
@@ -195,45 +246,26 @@ int main(int argc, char* argv[])
     // Nothing shifted yet: no margin for the lists
     SPH_CHECK(S->maxShift() == 0);
 
-    // Golden data on the perturbed block
+    // Golden data on the perturbed block: the defaults, and without the
+    // band (the reference of the model before it)
+    dictionary noBand;
+    noBand.add("surfaceBand", false);
+    noBand.add("shiftContactLine", true);
+    autoPtr<particleShifting> N(model("Fickian", noBand));
+    if (writing)
     {
-        sphParticles P(scene(0.1));
-        const List<FixedList<scalar, 3>> c(shifts(*S, P));
-        const fileName f(dir/"Fickian.dat");
-        if (writing)
-        {
-            write(f, c);
-            Info<< "wrote " << f << endl;
-            return 0;
-        }
-        const List<FixedList<scalar, 3>> ref(read(f));
-        SPH_CHECK(ref.size() == c.size());
-        if (ref.size() == c.size())
-        {
-            scalar scale[3] = {VSMALL, VSMALL, VSMALL};
-            forAll(ref, a)
-            {
-                for (label k = 0; k < 3; ++k)
-                {
-                    scale[k] = max(scale[k], mag(ref[a][k]));
-                }
-            }
-            scalar worst = 0;
-            forAll(ref, a)
-            {
-                for (label k = 0; k < 3; ++k)
-                {
-                    worst = max(worst, mag(c[a][k] - ref[a][k])/scale[k]);
-                }
-            }
-            Info<< "golden: largest shift " << scale[0] << ", " << scale[1]
-                << " m, density change " << scale[2] << ", worst relative"
-                << " deviation " << worst << endl;
-            SPH_CHECK(worst < 1e-9);
-            // The pattern moves every interior particle
-            SPH_CHECK(scale[0] > 1e-3*dx);
-        }
+        sphParticles P(scene(0.1)), Q(scene(0.1));
+        write(dir/"Fickian.dat", shifts(*S, P), "defaults");
+        write
+        (
+            dir/"FickianNoBand.dat", shifts(*N, Q),
+            "surfaceBand no, shiftContactLine yes"
+        );
+        Info<< "wrote " << dir/"Fickian*.dat" << endl;
+        return 0;
     }
+    golden(*S, dir/"Fickian.dat");
+    golden(*N, dir/"FickianNoBand.dat");
 
     // Displaced particles are pulled back, along the displacement
     {
@@ -291,6 +323,64 @@ int main(int argc, char* argv[])
         SPH_CHECK(c[moved][0] < 0);
         SPH_CHECK(mag(c[moved][1]) < 0.2*mag(c[moved][0]));
         SPH_CHECK(mag(c[moved][1]) < 0.2*plain[moved][1]);
+    }
+
+    // The band: the second and third rows on a clean lattice (no shift
+    // at all there unless the truncated kernel pushes them out)
+    {
+        sphParticles P0(scene(0));
+        const label second = site(6, ny - 2), third = site(6, ny - 3);
+        const label moved = site(12, ny - 2);
+        displace(P0, moved, vector(0.2*dx, 0, 0));
+        sphParticles P1(P0);
+        const List<FixedList<scalar, 3>> plain(shifts(*N, P0));
+        const List<FixedList<scalar, 3>> c(shifts(*S, P1));
+        Info<< "second / third row, surfaceBand no: dr_y " << plain[second][1]
+            << " / " << plain[third][1] << "; band: " << c[second][1] << " / "
+            << c[third][1] << nl << "displaced second-row particle, no band:"
+            << " dr " << plain[moved][0] << ' ' << plain[moved][1]
+            << "; band: " << c[moved][0] << ' ' << c[moved][1] << endl;
+        SPH_CHECK(plain[second][1] > 1e-3*dx);
+        SPH_CHECK(mag(c[second][1]) < 1e-6*plain[second][1]);
+        SPH_CHECK(mag(c[third][1]) <= 1e-6*mag(plain[third][1]) + VSMALL);
+        SPH_CHECK(c[moved][0] < 0);
+        SPH_CHECK(mag(c[moved][1]) < 0.2*mag(c[moved][0]));
+    }
+
+    // The contact line: a side wall left of the block's top rows
+    {
+        sphParticles P0(scene(0));
+        const scalar m = 1000*dx*dx;
+        for (label k = 0; k < 3; ++k)
+        {
+            for (label j = ny - 6; j < ny + 3; ++j)
+            {
+                const point x(-(k + 0.5)*dx, (j + 0.5)*dx, 0);
+                P0.append(x, Zero, 1000, m, sphParticles::WALL, 1);
+            }
+        }
+        const label corner = site(0, ny - 1), below = site(1, ny - 3);
+        const label away = site(8, ny - 1);
+        displace(P0, corner, vector(0.2*dx, 0, 0));
+        displace(P0, below, vector(0.2*dx, 0, 0));
+        displace(P0, away, vector(0.2*dx, 0, 0));
+        dictionary shifted;
+        shifted.add("shiftContactLine", true);
+        autoPtr<particleShifting> C(model("Fickian", shifted));
+        sphParticles P1(P0);
+        const List<FixedList<scalar, 3>> c(shifts(*S, P0));
+        const List<FixedList<scalar, 3>> free(shifts(*C, P1));
+        Info<< "contact line: corner dr " << c[corner][0] << ' '
+            << c[corner][1] << ", band below " << c[below][0] << ' '
+            << c[below][1] << "; shiftContactLine yes: " << free[corner][0]
+            << ' ' << free[corner][1] << ", " << free[below][0] << ' '
+            << free[below][1] << endl;
+        SPH_CHECK(c[corner][0] == 0 && c[corner][1] == 0);
+        SPH_CHECK(c[below][0] == 0 && c[below][1] == 0);
+        SPH_CHECK(mag(free[corner][0]) > 1e-3*dx);
+        SPH_CHECK(mag(free[below][0]) > 1e-3*dx);
+        // Away from the wall the surface keeps its tangential pull back
+        SPH_CHECK(c[away][0] < 0 && c[away][0] == free[away][0]);
     }
 
     // The cap
