@@ -119,7 +119,7 @@ void Foam::sphCloud::setMotion(const bool restart)
     {
         g_ = frame_->gravity(params_.g, time().value());
     }
-    check_.setDomain(mesh_, dict_, params_.g);
+    check_.setDomain(mesh_, dict_, params_.g, params_.dx);
     if (motion_)
     {
         motion_->initialise(particles_, time().value(), !restart);

@@ -20,15 +20,19 @@ Foam::sphCloudSurvey::domain::domain
     const polyBoundaryMesh& patches,
     const wordList& wallNames,
     const vector& g,
-    const bool openTop
+    const bool openTop,
+    const scalar margin
 )
 :
     bounds(patches.mesh().bounds()),
+    margin(margin),
     up(0),
     upIsPositive(true),
     openTop(openTop && mag(g) > 0)
 {
     bounds.inflate(1e-9);   // a particle on a boundary face is inside
+    bounds.min() -= vector::uniform(margin);
+    bounds.max() += vector::uniform(margin);
     for (direction d = 1; d < vector::nComponents; ++d)
     {
         if (mag(g[d]) > mag(g[up])) up = d;
@@ -60,7 +64,7 @@ bool Foam::sphCloudSurvey::domain::outside(const point& x) const
         // Inside the box: behind a wall (a slope) within its faces' box
         for (const wallPlane& w : walls)
         {
-            if (w.bounds.contains(x) && ((x - w.origin) & w.normal) > 0)
+            if (w.bounds.contains(x) && ((x - w.origin) & w.normal) > margin)
             {
                 return true;
             }

@@ -19,7 +19,12 @@ Description
     - the fastest fluid particle;
     - fluid outside the domain (a leak through a wall): outside the mesh's
       bounding box, except above its top when the top is open, or behind
-      a wall patch's plane within the patch's bounding box;
+      a wall patch's plane within the patch's bounding box, by more than a
+      margin (a quarter of the particle spacing: halfway to the first layer
+      of wall particles, which sits dx/2 behind the plane; a particle that
+      an impact pushes just past the plane is still in front of the wall's
+      particles, which push it back, while one at the first layer is
+      through the wall);
     - the fluid's kinetic energy sum m |U|^2/2 and potential energy
       sum -m g.x (the elastic energy needs the equation of state: it is
       summed where it is needed, cloudStatistics' rows).
@@ -61,6 +66,7 @@ struct sphCloudSurvey
         };
 
         boundBox bounds;
+        scalar margin = 0;
         direction up = 1;
         bool upIsPositive = true;
         bool openTop = true;
@@ -69,13 +75,15 @@ struct sphCloudSurvey
         domain() = default;
 
         //- The mesh's bounds and the wall patches of these names (unknown
-        //  names are skipped: the generator has refused them)
+        //  names are skipped: the generator has refused them); a particle
+        //  is outside once it is further than margin behind a wall
         domain
         (
             const polyBoundaryMesh& patches,
             const wordList& wallNames,
             const vector& g,
-            const bool openTop
+            const bool openTop,
+            const scalar margin
         );
 
         //- Whether a fluid particle at x has left the domain

@@ -30,7 +30,8 @@ void Foam::sphDivergenceCheck::setDomain
 (
     const fvMesh& mesh,
     const dictionary& dict,
-    const vector& g
+    const vector& g,
+    const scalar dx
 )
 {
     domain_ = sphCloudSurvey::domain
@@ -38,7 +39,7 @@ void Foam::sphDivergenceCheck::setDomain
         mesh.boundaryMesh(),
         dict.found("walls")
       ? dict.subDict("walls").get<wordList>("patches") : wordList(),
-        g, dict.getOrDefault<bool>("openTop", true)
+        g, dict.getOrDefault<bool>("openTop", true), dx/4
     );
 }
 
@@ -174,8 +175,10 @@ void Foam::sphDivergenceCheck::check(const sphCloud& cloud) const
     {
         failure = "leak";
         i = s.firstOutside;
-        what<< s.nOutside << " fluid particle(s) outside the mesh (its bounds "
-            << domain_.bounds << (domain_.openTop ? ", open above," : "")
+        what<< s.nOutside << " fluid particle(s) more than "
+            << domain_.margin << " (dx/4) outside the mesh (its bounds with"
+            << " that margin " << domain_.bounds
+            << (domain_.openTop ? ", open above," : "")
             << " or behind one of " << domain_.walls.size()
             << " wall patch(es))"
             << (nSteps == 0 ? ": inside or behind a wall" : ": through a wall");

@@ -74,12 +74,14 @@ public:
     explicit sphDivergenceCheck(const dictionary& dict);
 
     //- The domain of mesh's walls listed in dict (walls/patches), open
-    //  above (against g) unless openTop is false
+    //  above (against g) unless openTop is false; a particle is through a
+    //  wall dx/4 behind its plane, halfway to the first wall layer
     void setDomain
     (
         const fvMesh& mesh,
         const dictionary& dict,
-        const vector& g
+        const vector& g,
+        const scalar dx
     );
 
     // Access
