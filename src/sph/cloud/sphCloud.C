@@ -182,6 +182,21 @@ void Foam::sphCloud::acousticStep(const scalar t0, const scalar dt)
             [&]{ shifting_->shift(particles_, neighbourhood_.lists(), dt); }
         );
         neighbourhood_.refresh(particles_);
+        if (shifting_->correctsDensity())
+        {
+            // From every listed particle's shift, the ghosts' included
+            counters_.work
+            (
+                [&]
+                {
+                    shifting_->correctDensity
+                    (
+                        particles_, neighbourhood_.lists()
+                    );
+                }
+            );
+            neighbourhood_.refresh(particles_);
+        }
         ratesCurrent_ = false;
     }
     timeStep_.stepped(dt);

@@ -60,6 +60,7 @@ Foam::particleShiftings::Fickian::Fickian
     ),
     surfaceBand_(dict.getOrDefault<bool>("surfaceBand", true)),
     contactLine_(dict.getOrDefault<bool>("shiftContactLine", false)),
+    volumeCorrection_(dict.getOrDefault<bool>("volumeCorrection", false)),
     Wdx_(kernel.W(params.dx))
 {
     Info<< "shifting Fickian: A " << A_ << ", div r thresholds "
@@ -76,6 +77,10 @@ Foam::particleShiftings::Fickian::Fickian
     if (!contactLine_)
     {
         Info<< ", none at the contact line";
+    }
+    if (volumeCorrection_)
+    {
+        Info<< ", density corrected for the shift's divergence";
     }
     Info<< endl;
 }
@@ -238,6 +243,55 @@ Foam::vector Foam::particleShiftings::Fickian::displacement
 
 
 template<class Shape>
+void Foam::particleShiftings::Fickian::volumeChange
+(
+    const kernelEvaluator<Shape>& W,
+    const sphParticles& P,
+    const neighbourList& lists
+)
+{
+    // -rho_a div(dr)_a, div f_a = sum_b V_b (f_b - f_a) . grad_a W_ab, over
+    // the final (projected, capped) shifts, at the positions of the shift
+    // pass; walls do not move
+    const label nOwned = P.nOwned();
+    #pragma omp parallel for schedule(dynamic, 256)
+    for (label a = 0; a < nOwned; ++a)
+    {
+        dRhoVolume_[a] = 0;
+        if (!P.isFluid(a) || divr_[a] < freeSurface_)
+        {
+            // A surface or splash particle's volume is open on the free
+            // side: its truncated sums do not measure it, and a splash
+            // particle whose neighbours are shifted away went into tension
+            continue;
+        }
+        const vector dra = P.x[a] - x0_[a];
+        scalar div = 0;
+        lists.forEachFluidNeighbour
+        (
+            a, x0_,
+            [&](const label b, const vector& rab, const scalar r2)
+            {
+                const vector drb = P.x[b] - x0_[b];
+                const vector gW = W.gradFactor(Foam::sqrt(r2))*rab;
+                div += (P.m[b]/P.rho[b])*((drb - dra) & gW);
+            }
+        );
+        lists.forEachWallNeighbour
+        (
+            a, x0_,
+            [&](const label b, const vector& rab, const scalar r2)
+            {
+                const vector gW = W.gradFactor(Foam::sqrt(r2))*rab;
+                div -= (P.m[b]/P.rho[b])*(dra & gW);
+            }
+        );
+        dRhoVolume_[a] = -P.rho[a]*div;
+    }
+}
+
+
+template<class Shape>
 void Foam::particleShiftings::Fickian::shiftWith
 (
     const kernelEvaluator<Shape>& W,
@@ -272,6 +326,11 @@ void Foam::particleShiftings::Fickian::shiftWith
     }
     lastMax_ = returnReduce(largest, maxOp<scalar>());
 
+    if (volumeCorrection_)
+    {
+        x0_ = P.x;
+    }
+
     #pragma omp parallel for schedule(static)
     for (label a = 0; a < n; ++a)
     {
@@ -280,6 +339,34 @@ void Foam::particleShiftings::Fickian::shiftWith
             P.x[a] += dr_[a];
             P.rho[a] += gradRho_[a] & dr_[a];
         }
+    }
+}
+
+
+template<class Func>
+void Foam::particleShiftings::Fickian::withKernel(Func&& f) const
+{
+    // The kernel's shape inlined, as in the pair loops (pairSweep): the
+    // virtual sphKernel calls cost 40 % of a cheap step
+    const word& shape = kernel_.type();
+    const scalar h = kernel_.h();
+    if (shape == sphKernels::cubicSpline::typeName())
+    {
+        f(kernelEvaluator<sphKernels::cubicSpline>(h, nDim_));
+    }
+    else if (shape == sphKernels::wendlandC2::typeName())
+    {
+        f(kernelEvaluator<sphKernels::wendlandC2>(h, nDim_));
+    }
+    else if (shape == sphKernels::quinticSpline::typeName())
+    {
+        f(kernelEvaluator<sphKernels::quinticSpline>(h, nDim_));
+    }
+    else
+    {
+        FatalErrorInFunction
+            << "shifting Fickian has no inlined form of kernel " << shape
+            << exit(FatalError);
     }
 }
 
@@ -293,36 +380,30 @@ void Foam::particleShiftings::Fickian::shift
     const scalar dt
 )
 {
-    // The kernel's shape inlined, as in the pair loops (pairSweep): the
-    // virtual sphKernel calls cost 40 % of a cheap step
-    const word& shape = kernel_.type();
-    const scalar h = kernel_.h();
-    if (shape == sphKernels::cubicSpline::typeName())
-    {
-        shiftWith
-        (
-            kernelEvaluator<sphKernels::cubicSpline>(h, nDim_), P, lists, dt
-        );
-    }
-    else if (shape == sphKernels::wendlandC2::typeName())
-    {
-        shiftWith
-        (
-            kernelEvaluator<sphKernels::wendlandC2>(h, nDim_), P, lists, dt
-        );
-    }
-    else if (shape == sphKernels::quinticSpline::typeName())
-    {
-        shiftWith
-        (
-            kernelEvaluator<sphKernels::quinticSpline>(h, nDim_), P, lists, dt
-        );
-    }
-    else
+    withKernel([&](const auto& W) { shiftWith(W, P, lists, dt); });
+}
+
+
+void Foam::particleShiftings::Fickian::correctDensity
+(
+    sphParticles& P,
+    const neighbourList& lists
+)
+{
+    if (!volumeCorrection_ || x0_.size() != P.size())
     {
         FatalErrorInFunction
-            << "shifting Fickian has no inlined form of kernel " << shape
+            << "correctDensity without the shift it follows (" << x0_.size()
+            << " positions kept, " << P.size() << " particles)"
             << exit(FatalError);
+    }
+    const label n = P.nOwned();
+    dRhoVolume_.setSize(n);
+    withKernel([&](const auto& W) { volumeChange(W, P, lists); });
+    #pragma omp parallel for schedule(static)
+    for (label a = 0; a < n; ++a)
+    {
+        P.rho[a] += dRhoVolume_[a];
     }
 }
 

@@ -63,6 +63,23 @@ Description
     deep in the band that gradient is small and the lattice's noise sets
     its direction, the surface neighbours' normals do not depend on it.
 
+    volumeCorrection yes adds the term the Taylor form leaves out, the
+    density change of the volume the shifts open or close:
+    rho_a <- rho_a - rho_a sum_b V_b (dr_b - dr_a) . grad_a W_ab (walls
+    with dr_b = 0), -rho div(dr), for particles below the surface (div r
+    at least freeSurfaceThreshold; the MARIN run with it on surface
+    particles too stopped at 1.24 s on a splash particle in tension,
+    rho 685). With the Taylor term it is, to first
+    order, the change of the kernel sum sum_b m_b W_ab under the shifts,
+    sum_b m_b (dr_a - dr_b) . grad_a W_ab: what a fixed mass needs, as
+    D rho/Dt = -rho div(u + du) for it. Without it, shifts that spread the
+    particles out leave their volumes m/rho smaller than the space they
+    fill, and the water expands (doc/validation.md, particle shifting).
+    It is applied in correctDensity, once the ghosts have copied the
+    shifted owners: a ghost's shift is its refreshed position less the one
+    the pass kept, so a parallel run needs no exchange of its own and
+    equals the serial one bit for bit.
+
 Usage
     \verbatim
         shifting        Fickian;
@@ -76,6 +93,7 @@ Usage
             maxShift              0.1;  // times dx, 0 to 0.5
             surfaceBand           yes;  // treat the band below the surface
             shiftContactLine      no;   // shift where surface meets wall
+            volumeCorrection      no;   // rho also loses rho div(dr)
         }
     \endverbatim
 
@@ -89,6 +107,7 @@ Usage
         maxShift             | Cap on one shift / dx, 0 to 0.5     | no       | 0.1
         surfaceBand          | Tangential shift within the support of a surface particle | no | yes
         shiftContactLine     | Shift surface and band particles next to a wall | no | no
+        volumeCorrection     | Density change of the volume the shift opens, -rho div(dr) | no | no
     \endtable
 
 SourceFiles
@@ -125,6 +144,7 @@ class Fickian
     const scalar maxShift_;
     const bool surfaceBand_;
     const bool contactLine_;
+    const bool volumeCorrection_;
 
     //- W(dx), the reference of the anti-clumping term
     const scalar Wdx_;
@@ -140,6 +160,12 @@ class Fickian
     //- Per owned particle: the unprojected shift, grad rho
     vectorField dr_;
     vectorField gradRho_;
+
+    //- volumeCorrection yes: every particle's position before the shift
+    //  (owned and ghosts), and per owned particle -rho div(dr), the
+    //  density change of the volume the shifts open or close
+    vectorField x0_;
+    scalarField dRhoVolume_;
 
     //- The unit normal of a surface particle: its renormalised grad C
     vector surfaceNormal(const tensor& B, const vector& gradC) const;
@@ -163,6 +189,20 @@ class Fickian
         const neighbourList& lists,
         const label a
     ) const;
+
+    //- The third pass: -rho_a div(dr)_a over the final shifts, every
+    //  listed particle's dr = x - x0_
+    template<class Shape>
+    void volumeChange
+    (
+        const kernelEvaluator<Shape>& W,
+        const sphParticles& P,
+        const neighbourList& lists
+    );
+
+    //- Call f(evaluator) with the kernel's shape inlined
+    template<class Func>
+    void withKernel(Func&& f) const;
 
     //- Both passes and the move, with kernel W
     template<class Shape>
@@ -198,6 +238,10 @@ public:
         const neighbourList& lists,
         const scalar dt
     );
+
+    virtual bool correctsDensity() const { return volumeCorrection_; }
+
+    virtual void correctDensity(sphParticles& P, const neighbourList& lists);
 };
 
 } // End namespace particleShiftings

@@ -105,6 +105,16 @@ public:
         const neighbourList& lists,
         const scalar dt
     ) = 0;
+
+    //- Whether the model corrects the densities once the ghosts have
+    //  copied the shifted owners (the cloud then calls correctDensity
+    //  and refreshes the ghosts again)
+    virtual bool correctsDensity() const { return false; }
+
+    //- The second density correction, from every listed particle's shift
+    //  (the ghosts' read from their refreshed positions): lists as in the
+    //  last shift, whose positions the model kept
+    virtual void correctDensity(sphParticles&, const neighbourList&) {}
 };
 
 } // End namespace Foam

@@ -33,6 +33,10 @@ Description
       shifted with shiftContactLine yes.
     - A lone particle far off (splash): not shifted; walls never move.
     - A large dt: the shift is capped at maxShift dx.
+    - volumeCorrection yes: on the perturbed block, the interior
+      particles' density changes equal the change of the kernel sum
+      sum_b m_b W_ab under the shifts, to 5 % of its largest; the Taylor
+      correction alone misses it.
     - none: inactive, nothing to add to the lists' reach.
 
     Test-shifting DATA            compare with DATA/Fickian*.dat
@@ -128,6 +132,11 @@ List<FixedList<scalar, 3>> shifts
     lists.build(P);
     const sphParticles before(P);
     S.shift(P, lists, step);
+    if (S.correctsDensity())
+    {
+        // As the cloud does, once the ghosts (none here) are refreshed
+        S.correctDensity(P, lists);
+    }
     List<FixedList<scalar, 3>> c(P.size());
     forAll(c, a)
     {
@@ -221,6 +230,42 @@ void golden(particleShifting& S, const fileName& f)
     SPH_CHECK(scale[0] > 1e-3*dx);
 }
 
+// Largest |drho_a - dK_a| over the interior particles (full support, no
+// surface within it) and the largest |dK_a|, with K_a = sum_b m_b W_ab the
+// kernel sum over every particle, recomputed from the positions
+Pair<scalar> againstKernelSum(particleShifting& S)
+{
+    const sphParameters params(parameters());
+    autoPtr<sphKernel> kernel
+    (
+        sphKernel::New("cubicSpline", params.h, 2, dictionary())
+    );
+    const auto K = [&](const sphParticles& P, const label a)
+    {
+        scalar k = 0;
+        forAll(P.x, b)
+        {
+            k += P.m[b]*kernel->W(mag(P.x[a] - P.x[b]));
+        }
+        return k;
+    };
+    sphParticles P(scene(0.1));
+    const sphParticles before(P);
+    shifts(S, P);
+    scalar worst = 0, largest = 0;
+    for (label j = 3; j < ny - 5; ++j)
+    {
+        for (label i = 3; i < nx - 3; ++i)
+        {
+            const label a = site(i, j);
+            const scalar dK = K(P, a) - K(before, a);
+            worst = max(worst, mag(P.rho[a] - before.rho[a] - dK));
+            largest = max(largest, mag(dK));
+        }
+    }
+    return Pair<scalar>(worst, largest);
+}
+
 } // End anonymous namespace
 
 
@@ -266,6 +311,25 @@ int main(int argc, char* argv[])
     }
     golden(*S, dir/"Fickian.dat");
     golden(*N, dir/"FickianNoBand.dat");
+
+    // volumeCorrection: the density follows the kernel sum's change under
+    // the shifts (to first order in the shift, about 1e-2 h here), which
+    // the Taylor correction alone misses: it carries only the field's
+    // gradient, the shifts' divergence changes the volumes
+    {
+        dictionary vc;
+        vc.add("volumeCorrection", true);
+        autoPtr<particleShifting> V(model("Fickian", vc));
+        SPH_CHECK(V->correctsDensity() && !S->correctsDensity());
+        const Pair<scalar> withV(againstKernelSum(*V));
+        const Pair<scalar> taylor(againstKernelSum(*S));
+        Info<< "kernel sum's change, largest " << withV.second()
+            << ": volumeCorrection off by " << withV.first()
+            << ", Taylor alone by " << taylor.first() << endl;
+        SPH_CHECK(withV.second() > 1e-3);
+        SPH_CHECK(withV.first() < 0.05*withV.second());
+        SPH_CHECK(taylor.first() > 0.5*taylor.second());
+    }
 
     // Displaced particles are pulled back, along the displacement
     {
