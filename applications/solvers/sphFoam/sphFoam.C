@@ -111,7 +111,26 @@ int main(int argc, char *argv[])
         const scalar dtLimit = cloud.maxDeltaT();
         if (adjustTimeStep)
         {
-            runTime.setDeltaT(min(dtLimit, maxDeltaT));
+            // Time lands the steps on the write times (adjustableRunTime,
+            // and function objects'): it rounds the steps left to the next
+            // one, which can stretch the step up to 1.5 times the limit
+            // (the provoked c0TooLow run's last step was 1.11 times it).
+            // A stretched step asks again for one shrunk by the stretch,
+            // until Time's rounding takes one more step instead: at most
+            // 0.1 % above the limit
+            const scalar dt = min(dtLimit, maxDeltaT);
+            scalar asked = dt;
+            runTime.setDeltaT(asked);
+            for
+            (
+                label i = 0;
+                i < 200 && runTime.deltaTValue() > (1 + 1e-3)*dt;
+                ++i
+            )
+            {
+                asked *= dt/runTime.deltaTValue();
+                runTime.setDeltaT(asked);
+            }
         }
         ++runTime;
 
