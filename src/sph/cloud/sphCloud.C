@@ -185,15 +185,10 @@ void Foam::sphCloud::acousticStep(const scalar t0, const scalar dt)
         if (shifting_->correctsDensity())
         {
             // From every listed particle's shift, the ghosts' included
+            const neighbourList& lists = neighbourhood_.lists();
             counters_.work
             (
-                [&]
-                {
-                    shifting_->correctDensity
-                    (
-                        particles_, neighbourhood_.lists()
-                    );
-                }
+                [&]{ shifting_->correctDensity(particles_, lists); }
             );
             neighbourhood_.refresh(particles_);
         }
