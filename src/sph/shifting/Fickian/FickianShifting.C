@@ -63,6 +63,20 @@ Foam::particleShiftings::Fickian::Fickian
     volumeCorrection_(dict.getOrDefault<bool>("volumeCorrection", false)),
     Wdx_(kernel.W(params.dx))
 {
+    // The volume term is for the particles below the surface: on surface
+    // and splash particles (truncated kernel, div r about nDim/2 or less)
+    // it puts them in tension (the MARIN run stopped on one at rho 685)
+    if (volumeCorrection_ && freeSurface_ <= 0.5*nDim_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "volumeCorrection yes needs freeSurfaceThreshold above "
+            << 0.5*nDim_ << " (a flat surface's div r) in " << dict.name()
+            << ", not " << freeSurface_ << nl
+            << "    (it corrects the particles below the surface only;"
+            << " default " << (nDim_ == 2 ? 1.5 : 2.75)
+            << ", or volumeCorrection no)" << exit(FatalIOError);
+    }
+
     Info<< "shifting Fickian: A " << A_ << ", div r thresholds "
         << splash_ << " (splash) " << freeSurface_ << " (surface)";
     if (R_ > 0)
