@@ -141,11 +141,13 @@ void Foam::sphCloud::acousticStep(const scalar t0, const scalar dt)
     // Lists (and ghosts) that last the step, or rebuilt now. Moving walls
     // at each stage time of the integrator and at the end; the wall model
     // constrains the wall state after each stage; the ghosts copy their
-    // owners after each change
+    // owners after each change. The lists need no margin for the shift
+    // after the step: its passes read them at the step's end positions
+    // (checked there, rebuilt if the step outran them), and the next
+    // step's check counts the shift in each particle's displacement
     neighbourhood_.update
     (
-        particles_, rates_, ratesCurrent_,
-        timeStep_.reach(dt) + shifting_->maxShift()
+        particles_, rates_, ratesCurrent_, timeStep_.reach(dt)
     );
     if (!ratesCurrent_)
     {
@@ -172,14 +174,21 @@ void Foam::sphCloud::acousticStep(const scalar t0, const scalar dt)
     }
     neighbourhood_.refresh(particles_);
     ratesCurrent_ = integrator_->endRatesCurrent();
-    if (shifting_->active())
+    const label shiftInterval = shifting_->interval();
+    if (shifting_->active() && (stepIndex_ + 1) % shiftInterval == 0)
     {
         // From where the step left the particles (the lists, rebuilt if
         // the step outran their skin); the ghosts copy the shifted owners
         neighbourhood_.ensureValid(particles_, rates_, ratesCurrent_);
         counters_.work
         (
-            [&]{ shifting_->shift(particles_, neighbourhood_.lists(), dt); }
+            [&]
+            {
+                shifting_->shift
+                (
+                    particles_, neighbourhood_.lists(), shiftInterval*dt
+                );
+            }
         );
         neighbourhood_.refresh(particles_);
         if (shifting_->correctsDensity())

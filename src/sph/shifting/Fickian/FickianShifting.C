@@ -61,7 +61,8 @@ Foam::particleShiftings::Fickian::Fickian
     surfaceBand_(dict.getOrDefault<bool>("surfaceBand", true)),
     contactLine_(dict.getOrDefault<bool>("shiftContactLine", false)),
     volumeCorrection_(dict.getOrDefault<bool>("volumeCorrection", false)),
-    Wdx_(kernel.W(params.dx))
+    Wdx_(kernel.W(params.dx)),
+    interval_(sphCheck::inRange<label>(dict, "interval", 1, 100, 1))
 {
     // The volume term is for the particles below the surface: on surface
     // and splash particles (truncated kernel, div r about nDim/2 or less)
@@ -95,6 +96,10 @@ Foam::particleShiftings::Fickian::Fickian
     if (volumeCorrection_)
     {
         Info<< ", density corrected for the shift's divergence";
+    }
+    if (interval_ > 1)
+    {
+        Info<< ", every " << interval_ << " steps";
     }
     Info<< endl;
 }
@@ -336,21 +341,18 @@ void Foam::particleShiftings::Fickian::shiftWith
     volumes(P);
     sums(W, P, lists, dt);
 
-    scalar largest = 0;
-    #pragma omp parallel for schedule(dynamic, 256) reduction(max: largest)
+    #pragma omp parallel for schedule(dynamic, 256)
     for (label a = 0; a < n; ++a)
     {
         if (P.isFluid(a) && magSqr(P.U[a]) > 0)
         {
             dr_[a] = displacement(W, P, lists, a);
-            largest = max(largest, mag(dr_[a]));
         }
         else
         {
             dr_[a] = Zero;
         }
     }
-    lastMax_ = returnReduce(largest, maxOp<scalar>());
 
     if (volumeCorrection_)
     {

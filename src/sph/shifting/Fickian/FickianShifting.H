@@ -94,6 +94,7 @@ Usage
             surfaceBand           yes;  // treat the band below the surface
             shiftContactLine      no;   // shift where surface meets wall
             volumeCorrection      no;   // rho also loses rho div(dr)
+            interval              1;    // steps between shifts, 1 to 100
         }
     \endverbatim
 
@@ -108,7 +109,14 @@ Usage
         surfaceBand          | Tangential shift within the support of a surface particle | no | yes
         shiftContactLine     | Shift surface and band particles next to a wall | no | no
         volumeCorrection     | Density change of the volume the shift opens, -rho div(dr) | no | no
+        interval             | Shift every interval-th step, by interval times the step's shift, 1 to 100 | no | 1
     \endtable
+
+    interval N > 1 shifts on every N-th step only (those whose index, the
+    one restarts keep, is a multiple of N), each time with N dt in place of
+    dt: the same drift a step at 1/N of the cost of the passes, as
+    SPHinXsys corrects the transport velocity once per advection step of
+    several acoustic ones. The cap maxShift applies to each shift.
 
 SourceFiles
     FickianShifting.C
@@ -149,8 +157,9 @@ class Fickian
     //- W(dx), the reference of the anti-clumping term
     const scalar Wdx_;
 
-    //- The largest shift of the last pass, of all processors
-    scalar lastMax_ = 0;
+    //- Steps between shifts
+    const label interval_;
+
 
     //- Per particle (owned and ghosts): div r, and the unit surface
     //  normal of the particles below freeSurfaceThreshold (else zero)
@@ -234,10 +243,7 @@ public:
 
     virtual bool active() const { return true; }
 
-    //- Twice the last pass's largest shift, at most the cap: the margin
-    //  of the lists' reach. The cap itself (0.1 dx of a half skin of
-    //  0.2 dx) rebuilt the lists three times as often in the dam break
-    virtual scalar maxShift() const { return min(maxShift_, 2*lastMax_); }
+    virtual label interval() const { return interval_; }
 
     virtual void shift
     (

@@ -9,9 +9,8 @@ Class
 
 Description
     No shifting (the default): the particles follow the flow alone. The
-    cloud never calls shift() (active() is false) and the lists' reach
-    gains nothing (maxShift() is 0), so every written byte is as without
-    the shifting models.
+    cloud never calls shift() (active() is false), so every written byte
+    is as without the shifting models.
 
 SourceFiles
     noShifting.C
@@ -39,8 +38,6 @@ public:
     none(const dictionary&, const sphParameters&, const sphKernel&) {}
 
     virtual bool active() const { return false; }
-
-    virtual scalar maxShift() const { return 0; }
 
     virtual void shift(sphParticles&, const neighbourList&, const scalar) {}
 };

@@ -92,9 +92,10 @@ public:
     //  skips the pass and its ghost refresh)
     virtual bool active() const = 0;
 
-    //- The largest displacement of one shift: the neighbour lists must
-    //  last the step's motion plus this
-    virtual scalar maxShift() const = 0;
+    //- Steps between shifts: the cloud shifts on the steps whose index
+    //  (from 0, kept by restarts) plus one is a multiple of it, by this
+    //  many times the step's dt
+    virtual label interval() const { return 1; }
 
     //- Shift the owned fluid particles and correct their densities.
     //  lists hold every pair within the kernel's support at the current

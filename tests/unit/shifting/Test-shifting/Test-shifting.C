@@ -283,13 +283,17 @@ int main(int argc, char* argv[])
     {
         autoPtr<particleShifting> S(model("none", dictionary()));
         SPH_CHECK(!S->active());
-        SPH_CHECK(S->maxShift() == 0);
+        SPH_CHECK(S->interval() == 1);
     }
 
     autoPtr<particleShifting> S(model("Fickian", dictionary()));
     SPH_CHECK(S->active());
-    // Nothing shifted yet: no margin for the lists
-    SPH_CHECK(S->maxShift() == 0);
+    SPH_CHECK(S->interval() == 1);
+    {
+        dictionary every3;
+        every3.add("interval", 3);
+        SPH_CHECK(model("Fickian", every3)->interval() == 3);
+    }
 
     // Golden data on the perturbed block: the defaults, and without the
     // band (the reference of the model before it)
@@ -454,8 +458,6 @@ int main(int argc, char* argv[])
         displace(P, a, vector(0.2*dx, 0, 0));
         const List<FixedList<scalar, 3>> c(shifts(*S, P, 10));
         SPH_CHECK_CLOSE(std::hypot(c[a][0], c[a][1]), 0.1*dx, 1e-12);
-        // The lists' margin: twice the last largest shift, capped
-        SPH_CHECK_CLOSE(S->maxShift(), 0.1*dx, 1e-15);
     }
 
     return sphTest::summary("Test-shifting");
