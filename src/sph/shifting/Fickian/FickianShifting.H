@@ -112,9 +112,9 @@ Usage
         interval             | Shift every interval-th step, by interval times the step's shift, 1 to 100 | no | 1
     \endtable
 
-    interval N > 1 shifts on every N-th step only (those whose index, the
-    one restarts keep, is a multiple of N), each time with N dt in place of
-    dt: the same drift a step at 1/N of the cost of the passes, as
+    interval N > 1 shifts on every N-th step only (those whose index plus
+    one is a multiple of N; restarts keep the index), each time with N dt in
+    place of dt: the same drift a step at 1/N of the cost of the passes, as
     SPHinXsys corrects the transport velocity once per advection step of
     several acoustic ones. The cap maxShift applies to each shift.
 
@@ -159,7 +159,6 @@ class Fickian
 
     //- Steps between shifts
     const label interval_;
-
 
     //- Per particle (owned and ghosts): div r, and the unit surface
     //  normal of the particles below freeSurfaceThreshold (else zero)
