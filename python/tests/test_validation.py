@@ -52,6 +52,20 @@ def test_the_ablation_figures():
     assert 0.5 < f['peak5ms'] < f['peakAvg'] < 1.2  # a wider average rounds more
     assert f['mean55'] == pytest.approx(0.5, abs=1e-3)
     assert f['noise55'] == pytest.approx(0.1, rel=0.02)
+    assert f['ringing55'] == pytest.approx(0.1, rel=0.02)
+
+
+def test_ringing_is_what_the_10ms_noise_misses():
+    """A 30 ms ringing of amplitude 0.3 on the plateau (std 0.3/sqrt(2)):
+    the 10 ms average follows most of it (noise55 reads a fifth of it); the
+    50 ms one does not (ringing55 within the 50 ms boxcar's error for
+    periods of 20-35 ms, 0.87-1.22 times the std)"""
+    T, P = impact_series()
+    P = [p + (0.3*math.sin(2*math.pi*t/0.03) if t >= 3.2 else 0.0) for t, p in zip(T, P)]
+    f = dbp.pressure_figures(T, P, True, 1.0)
+    std = 0.3/math.sqrt(2)
+    assert f['noise55'] < 0.25*std
+    assert 0.85*std < f['ringing55'] < 1.25*std
 
 
 def test_a_precursor_is_the_touch_not_the_impact():

@@ -40,6 +40,10 @@ Figures, per run (the experiments' own where they apply):
   mean55      time mean over tau in [3.5, 5.5]
   noise55     standard deviation of the raw face mean about its 10 ms
               centred moving average over tau in [3.5, 5.5]
+  ringing55   the same about its 50 ms centred moving average: the
+              acoustic ringing of 20-35 ms periods that a 10 ms average
+              follows, and so noise55 misses (doc/validation.md, issue 23's
+              fourth round); a smooth plateau reads about 0
   rms H1, H2  RMS of h/H against Zhou's, at Zhou's times in the run's span
               (tau >= 0): on the experiments' clock (all, and the surge
               alone: tau <= 5.2, before the bore reflected from the wall
@@ -72,6 +76,7 @@ WINDOW = (3.5, 5.2)         # quasi-static window, tau
 ARRIVAL = 0.2              # ablation arrival: p/(rho g H) above this
 AVERAGE5 = 0.005            # ablation peak: its 5 ms centred average, s
 WINDOW55 = (3.5, 5.5)       # ablation mean and noise window, tau
+RINGING_AVERAGE = 0.05      # ringing about this moving average, s
 WET = 0.05                  # a gauge is wet from h > WET H
 GAUGES = (('H1', 2.725), ('H2', 2.228))     # name, x (m)
 
@@ -85,7 +90,7 @@ COLUMNS = [('label', 'run', '%s'), ('touch', 'touch', '%.3f'), ('impact', 'impac
            ('rmsH2Own', 'H2 own', '%.4f'), ('arrivalH1', 'H1 wet', '%.2f'),
            ('arrivalH2', 'H2 wet', '%.2f'), ('dArrival', 'dArrival', '%.3f'),
            ('peak5ms', 'peak 5ms', '%.3f'), ('mean55', 'mean55', '%.3f'),
-           ('noise55', 'noise55', '%.4f')]
+           ('noise55', 'noise55', '%.4f'), ('ringing55', 'ringing55', '%.4f')]
 
 
 # Readers of a run --------------------------------------------------------------
@@ -157,11 +162,13 @@ def pressure_figures(T, P, dims, tref, first=True):
     f['plateau'] = window_mean(T, P, *WINDOW)
     f['mean55'] = window_mean(T, P, *WINDOW55)
     f['arrival'] = next((t for t, p in zip(T, P) if p > ARRIVAL), NAN)
-    f['noise'] = f['noise55'] = f['peak5ms'] = NAN
+    f['noise'] = f['noise55'] = f['ringing55'] = f['peak5ms'] = NAN
     if dims:
         A = moving_average(T, P, NOISE_AVERAGE/tref)
-        for key, (a, b) in (('noise', WINDOW), ('noise55', WINDOW55)):
-            d = [p - m for t, p, m in zip(T, P, A) if a <= t <= b]
+        A50 = moving_average(T, P, RINGING_AVERAGE/tref)
+        for key, M, (a, b) in (('noise', A, WINDOW), ('noise55', A, WINDOW55),
+                               ('ringing55', A50, WINDOW55)):
+            d = [p - m for t, p, m in zip(T, P, M) if a <= t <= b]
             if len(d) > 1 and T[-1] >= b:
                 f[key] = sample_std(d)
         if not math.isnan(imp) and idx:
