@@ -174,8 +174,7 @@ void Foam::sphCloud::acousticStep(const scalar t0, const scalar dt)
     }
     neighbourhood_.refresh(particles_);
     ratesCurrent_ = integrator_->endRatesCurrent();
-    const label shiftInterval = shifting_->interval();
-    if (shifting_->active() && (stepIndex_ + 1) % shiftInterval == 0)
+    if (shifting_->due(stepIndex_ + 1))
     {
         // From where the step left the particles (the lists, rebuilt if
         // the step outran their skin); the ghosts copy the shifted owners
@@ -186,7 +185,8 @@ void Foam::sphCloud::acousticStep(const scalar t0, const scalar dt)
             {
                 shifting_->shift
                 (
-                    particles_, neighbourhood_.lists(), shiftInterval*dt
+                    particles_, neighbourhood_.lists(),
+                    shifting_->interval()*dt
                 );
             }
         );

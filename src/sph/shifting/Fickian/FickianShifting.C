@@ -131,17 +131,6 @@ Foam::vector Foam::particleShiftings::Fickian::surfaceNormal
 }
 
 
-void Foam::particleShiftings::Fickian::volumes(const sphParticles& P)
-{
-    V_.setSize(P.size());
-    #pragma omp parallel for schedule(static)
-    for (label a = 0; a < P.size(); ++a)
-    {
-        V_[a] = P.m[a]/P.rho[a];
-    }
-}
-
-
 template<class Shape>
 void Foam::particleShiftings::Fickian::sums
 (
@@ -177,7 +166,7 @@ void Foam::particleShiftings::Fickian::sums
         {
             const scalar r = Foam::sqrt(r2);
             const vector gW = W.gradFactor(r)*rab;
-            const scalar Vb = V_[b];
+            const scalar Vb = P.m[b]/P.rho[b];
             const scalar tensile =
                 R_ > 0 ? 1 + R_*Foam::pow(W.W(r)/Wdx_, n_) : 1;
             gradC += (Vb*tensile)*gW;
@@ -304,7 +293,7 @@ void Foam::particleShiftings::Fickian::volumeChange
             {
                 const vector drb = P.x[b] - x0_[b];
                 const vector gW = W.gradFactor(Foam::sqrt(r2))*rab;
-                div += V_[b]*((drb - dra) & gW);
+                div += (P.m[b]/P.rho[b])*((drb - dra) & gW);
             }
         );
         lists.forEachWallNeighbour
@@ -313,7 +302,7 @@ void Foam::particleShiftings::Fickian::volumeChange
             [&](const label b, const vector& rab, const scalar r2)
             {
                 const vector gW = W.gradFactor(Foam::sqrt(r2))*rab;
-                div -= V_[b]*(dra & gW);
+                div -= (P.m[b]/P.rho[b])*(dra & gW);
             }
         );
         dRhoVolume_[a] = -P.rho[a]*div;
@@ -338,7 +327,6 @@ void Foam::particleShiftings::Fickian::shiftWith
     dr_.setSize(n);
     gradRho_.setSize(n);
 
-    volumes(P);
     sums(W, P, lists, dt);
 
     #pragma omp parallel for schedule(dynamic, 256)
@@ -427,7 +415,6 @@ void Foam::particleShiftings::Fickian::correctDensity
     }
     const label n = P.nOwned();
     dRhoVolume_.setSize(n);
-    volumes(P);
     withKernel([&](const auto& W) { volumeChange(W, P, lists); });
     #pragma omp parallel for schedule(static)
     for (label a = 0; a < n; ++a)

@@ -169,18 +169,11 @@ class Fickian
     vectorField dr_;
     vectorField gradRho_;
 
-    //- Per particle (owned and ghosts): the volume m/rho of the pass, so
-    //  that the pair sums need no division (the same values bit for bit)
-    scalarField V_;
-
     //- volumeCorrection yes: every particle's position before the shift
     //  (owned and ghosts), and per owned particle -rho div(dr), the
     //  density change of the volume the shifts open or close
     vectorField x0_;
     scalarField dRhoVolume_;
-
-    //- Every particle's volume m/rho into V_
-    void volumes(const sphParticles& P);
 
     //- The unit normal of a surface particle: its renormalised grad C
     vector surfaceNormal(const tensor& B, const vector& gradC) const;

@@ -92,10 +92,16 @@ public:
     //  skips the pass and its ghost refresh)
     virtual bool active() const = 0;
 
-    //- Steps between shifts: the cloud shifts on the steps whose index
-    //  (from 0, kept by restarts) plus one is a multiple of it, by this
-    //  many times the step's dt
+    //- Steps between shifts: each shift moves the particles by this many
+    //  times the step's dt
     virtual label interval() const { return 1; }
+
+    //- Whether the step that ends with index stepIndex (counted from 1,
+    //  kept by restarts) shifts, as densityReinitialisation::due
+    bool due(const label stepIndex) const
+    {
+        return active() && stepIndex % interval() == 0;
+    }
 
     //- Shift the owned fluid particles and correct their densities.
     //  lists hold every pair within the kernel's support at the current
