@@ -72,6 +72,8 @@ Foam::sphCloud::sphCloud(const fvMesh& mesh)
     ratesCurrent_(false),
     g_(readGravity()),
     stepIndex_(0),
+    nOverTheTop_(0),
+    massOverTheTop_(0),
     lastWriteTime_(mesh.time().timeName())
 {
     // The start-time state, in its load-bearing order: the particles give
@@ -216,7 +218,51 @@ void Foam::sphCloud::acousticStep(const scalar t0, const scalar dt)
         neighbourhood_.refresh(particles_);
         ratesCurrent_ = false;
     }
-    check_.check(*this);
+    if (check_.check(*this))
+    {
+        removeOverTheTop();
+    }
+}
+
+
+void Foam::sphCloud::removeOverTheTop()
+{
+    // Spray that left the tank over a wall's top edge falls beside the
+    // mesh, where nothing holds it: taken out of the run, as water over a
+    // weir leaves a flume. A leak through a wall still stops the run.
+    const sphCloudSurvey::domain& D = check_.domain();
+    const label n = particles_.nOwned();
+    DynamicList<label> keep(n);
+    label nGone = 0;
+    scalar mGone = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        if (particles_.isFluid(i) && D.overTheTop(particles_.x[i]))
+        {
+            ++nGone;
+            mGone += particles_.m[i];
+        }
+        else
+        {
+            keep.append(i);
+        }
+    }
+    // The ghosts go too: the rebuild ships them again
+    particles_ = particles_.subset(keep);
+    rates_.setSize(particles_.size());
+    neighbourhood_.invalidate();
+    ratesCurrent_ = false;
+
+    reduce(nGone, sumOp<label>());
+    reduce(mGone, sumOp<scalar>());
+    nOverTheTop_ += nGone;
+    massOverTheTop_ += mGone;
+    Info<< "sphCloud " << name() << ": " << nGone
+        << " fluid particle(s) went over the top of a wall at time "
+        << time().timeName() << " and were removed (" << nOverTheTop_
+        << ", " << massOverTheTop_ << " kg"
+        << (params_.nDim == 2 ? " per m of width" : "")
+        << ", since this run started)" << endl;
 }
 
 

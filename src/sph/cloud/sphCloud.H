@@ -178,6 +178,11 @@ class sphCloud
         //- Steps since the particles were generated (kept across restarts)
         label stepIndex_;
 
+        //- Fluid particles removed by this run (not kept across restarts)
+        //  after they went over the top of a wall, and their mass
+        label nOverTheTop_;
+        scalar massOverTheTop_;
+
     // Models
 
         autoPtr<equationOfState> eos_;
@@ -240,6 +245,12 @@ class sphCloud
 
         //- One integrator step from t0 to t0 + dt, with the divergence check
         void acousticStep(const scalar t0, const scalar dt);
+
+        //- Remove the owned fluid particles that have gone over the top of
+        //  a wall (the leak check's domain), log them, and have the lists
+        //  rebuilt and the rates evaluated; collective: every processor
+        //  calls it when any has such particles
+        void removeOverTheTop();
 
         //- Read the cloud of the current time; false when the case has
         //  never written one. Fatal when it is incomplete (sphCloudFiles).

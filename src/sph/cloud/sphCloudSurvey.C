@@ -73,10 +73,23 @@ bool Foam::sphCloudSurvey::domain::outside(const point& x) const
     }
     if (!openTop) return true;
 
-    // Spray above an open top has not gone through a wall
+    // Spray above an open top has not gone through a wall, nor has spray
+    // that went on over a wall's top edge
     const bool above =
         upIsPositive ? x[up] > bounds.max()[up] : x[up] < bounds.min()[up];
-    if (!above) return true;
+    return !above && !overTheTop(x);
+}
+
+
+bool Foam::sphCloudSurvey::domain::overTheTop(const point& x) const
+{
+    if (!openTop || bounds.contains(x)) return false;
+    // The mesh's top less the margin (the box holds the margin twice)
+    const bool high =
+        upIsPositive
+      ? x[up] > bounds.max()[up] - 2*margin
+      : x[up] < bounds.min()[up] + 2*margin;
+    if (!high) return false;
     for (direction d = 0; d < vector::nComponents; ++d)
     {
         if (d != up && (x[d] < bounds.min()[d] || x[d] > bounds.max()[d]))
@@ -150,6 +163,10 @@ Foam::sphCloudSurvey::sphCloudSurvey
             {
                 if (s.nOutside++ == 0) s.firstOutside = i;
             }
+            else if (D.overTheTop(P.x[i]))
+            {
+                ++s.nOverTheTop;
+            }
         }
     }
 
@@ -165,6 +182,7 @@ Foam::sphCloudSurvey::sphCloudSurvey
             firstOutside = s.firstOutside;
         }
         nOutside += s.nOutside;
+        nOverTheTop += s.nOverTheTop;
         fluidMass += s.fluidMass;
         if (s.maxDensityDeviation > maxDensityDeviation)
         {
@@ -192,6 +210,7 @@ void Foam::sphCloudSurvey::reduceAll()
     reduce(nOverLimit, sumOp<label>());
     reduce(nNonFinite, sumOp<label>());
     reduce(nOutside, sumOp<label>());
+    reduce(nOverTheTop, sumOp<label>());
     reduce(maxDensityDeviation, maxOp<scalar>());
     reduce(maxSpeed, maxOp<scalar>());
 }

@@ -86,8 +86,14 @@ struct sphCloudSurvey
             const scalar margin
         );
 
-        //- Whether a fluid particle at x has left the domain
+        //- Whether a fluid particle at x has left the domain through a
+        //  wall (a leak; not spray that has gone over a wall's top)
         bool outside(const point& x) const;
+
+        //- Whether a fluid particle at x has gone over the top of a wall:
+        //  with an open top, beside the mesh's box and no lower than its
+        //  top less the margin (spray that left the tank, to be removed)
+        bool overTheTop(const point& x) const;
     };
 
     scalar fluidMass = 0;
@@ -98,6 +104,7 @@ struct sphCloudSurvey
     label firstNonFinite = -1;
     label nOutside = 0;
     label firstOutside = -1;
+    label nOverTheTop = 0;
     scalar maxSpeed = 0;
     label fastest = -1;
     scalar kineticEnergy = 0;

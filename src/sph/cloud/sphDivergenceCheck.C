@@ -135,7 +135,7 @@ Foam::string Foam::sphDivergenceCheck::likelyCause
 }
 
 
-void Foam::sphDivergenceCheck::check(const sphCloud& cloud) const
+bool Foam::sphDivergenceCheck::check(const sphCloud& cloud) const
 {
     const sphParameters& params = cloud.parameters();
     const sphParticles& P = cloud.particles();
@@ -144,11 +144,13 @@ void Foam::sphDivergenceCheck::check(const sphCloud& cloud) const
     (
         P, params.rho0, maxDensityVariation_, domain_, params.g
     );
-    // Of all processors (the survey is of the owned particles)
-    vector2D maxima(s.maxSpeed, s.maxDensityDeviation);
-    reduce(maxima, maxOp<vector2D>());
+    // Of all processors (the survey is of the owned particles); the third:
+    // whether any processor has spray over a wall's top
+    vector maxima(s.maxSpeed, s.maxDensityDeviation, s.nOverTheTop);
+    reduce(maxima, maxOp<vector>());
     s.maxSpeed = maxima.x();
     s.maxDensityDeviation = maxima.y();
+    const bool overTheTop = maxima.z() > 0;
 
     // The first failure in order of severity, and its particle
     word failure;
@@ -207,7 +209,7 @@ void Foam::sphDivergenceCheck::check(const sphCloud& cloud) const
     ({"density limit", "speed limit", "leak", "non-finite value"});
     const label severity = i < 0 ? -1 : order.find(failure);
     const label worst = returnReduce(severity, maxOp<label>());
-    if (worst < 0) return;
+    if (worst < 0) return overTheTop;
     const label teller = returnReduce
     (
         severity == worst ? Pstream::myProcNo() : Pstream::nProcs(),
@@ -245,6 +247,7 @@ void Foam::sphDivergenceCheck::check(const sphCloud& cloud) const
     // The master's FatalError ends the run (MPI_Abort): wait for it
     label never = 0;
     Pstream::scatter(never);
+    return false;
 }
 
 

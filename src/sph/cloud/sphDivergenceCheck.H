@@ -94,8 +94,9 @@ public:
     // Check
 
         //- Stop with a diagnosis if cloud's state is not finite, has
-        //  leaked or diverged (collective)
-        void check(const sphCloud& cloud) const;
+        //  leaked or diverged (collective); otherwise whether fluid has
+        //  gone over a wall's top on any processor (the cloud removes it)
+        bool check(const sphCloud& cloud) const;
 };
 
 } // End namespace Foam
