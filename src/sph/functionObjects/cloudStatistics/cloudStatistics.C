@@ -32,6 +32,7 @@ Foam::functionObjects::cloudStatistics::cloudStatistics
     sphCloudFunctionObject(name, runTime, dict),
     sweepIndex_(-1),
     mass_(0),
+    removed_(0),
     mass0_(-1),
     kinetic_(0),
     potential_(0),
@@ -154,7 +155,10 @@ bool Foam::functionObjects::cloudStatistics::execute()
     if (!cloudPtr) return false;
 
     const sphCloudSurvey survey(sweep(*cloudPtr));
-    mass_ = survey.fluidMass;
+    // The water that went over a wall's top and was removed still counts:
+    // the mass error is of what the run holds plus what it let go
+    removed_ = cloudPtr->massOverTheTop();
+    mass_ = survey.fluidMass + removed_;
     kinetic_ = survey.kineticEnergy;
     potential_ = survey.potentialEnergy;
     const scalar maxDensity = survey.maxDensityDeviation;
@@ -192,7 +196,8 @@ bool Foam::functionObjects::cloudStatistics::write()
     if (openCsv("cloudStatistics.csv"))
     {
         file_() << "t,nFluid,massError,maxDensity,nOverLimit,maxSpeed,"
-            "nNonFinite,nOutside,kinetic,potential,elastic,energy" << nl;
+            "nNonFinite,nOutside,kinetic,potential,elastic,energy,"
+            "removedMass" << nl;
     }
     const scalar elastic = elasticEnergy(cloud);
     file_() << time_.value() << ','
@@ -201,7 +206,7 @@ bool Foam::functionObjects::cloudStatistics::write()
         << nOverLimitWrite_ << ',' << maxSpeedWrite_ << ','
         << nNonFiniteWrite_ << ',' << nOutside << ','
         << kinetic_ << ',' << potential_ << ',' << elastic << ','
-        << kinetic_ + potential_ + elastic << endl;
+        << kinetic_ + potential_ + elastic << ',' << removed_ << endl;
 
     maxDensityWrite_ = 0;
     nOverLimitWrite_ = 0;
@@ -217,6 +222,7 @@ bool Foam::functionObjects::cloudStatistics::end()
     Info<< type() << ' ' << name() << " over the run: max|rho/rho0-1| "
         << maxDensityRun_ << ", max relative mass error " << maxMassErrorRun_
         << ", max fluid particles outside the mesh " << maxOutsideRun_
-        << ", max non-finite " << maxNonFiniteRun_ << endl;
+        << ", max non-finite " << maxNonFiniteRun_
+        << ", removed over the top of a wall " << removed_ << " kg" << endl;
     return true;
 }

@@ -30,8 +30,13 @@ Description
 
     Columns of postProcessing/<name>/<startTime>/cloudStatistics.csv:
     t, nFluid, massError, maxDensity, nOverLimit, maxSpeed, nNonFinite,
-    nOutside, kinetic, potential, elastic, energy; the first row is the
-    start time's.
+    nOutside, kinetic, potential, elastic, energy, removedMass; the first
+    row is the start time's.
+
+        massError    (fluid mass + removedMass)/(the first row's) - 1
+        removedMass  mass of the fluid that went over the top of a wall and
+                     was removed since this run started (kg, per metre of
+                     depth in 2D): a tank's overtopping
 
         kinetic      sum m |U|^2/2 of the fluid (J, per metre of depth in 2D)
         potential    sum -m g.x of the fluid, g of constant/g
@@ -99,6 +104,9 @@ class cloudStatistics
     //- Time index of the last sweep and the fluid mass it found
     label sweepIndex_;
     scalar mass_;
+
+    //- The cloud's mass removed over the top of a wall, at the last sweep
+    scalar removed_;
     scalar mass0_;
     //- Kinetic and potential energy of the fluid at the last sweep
     scalar kinetic_;
