@@ -237,7 +237,11 @@ void Foam::sphCloud::removeOverTheTop()
     scalar mGone = 0;
     for (label i = 0; i < n; ++i)
     {
-        if (particles_.isFluid(i) && D.overTheTop(particles_.x[i]))
+        if
+        (
+            particles_.isFluid(i)
+         && D.where(particles_.x[i]) == sphCloudSurvey::domain::overTheTop
+        )
         {
             ++nGone;
             mGone += particles_.m[i];

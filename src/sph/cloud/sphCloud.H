@@ -303,10 +303,8 @@ public:
         //- Steps, evaluations, particle work of this run
         const sphRunCounters& counters() const { return counters_; }
 
-        //- Fluid particles (of all processors) removed by this run after
-        //  they went over the top of a wall, and their mass (kg; per m of
-        //  width in 2D)
-        label nOverTheTop() const { return nOverTheTop_; }
+        //- The mass of the fluid (of all processors) removed by this run
+        //  after it went over the top of a wall (kg; per m of width in 2D)
         scalar massOverTheTop() const { return massOverTheTop_; }
 
         //- The search, the lists and the decomposition

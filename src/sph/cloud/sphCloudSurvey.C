@@ -57,7 +57,8 @@ Foam::sphCloudSurvey::domain::domain
 }
 
 
-bool Foam::sphCloudSurvey::domain::outside(const point& x) const
+Foam::sphCloudSurvey::domain::place
+Foam::sphCloudSurvey::domain::where(const point& x) const
 {
     if (bounds.contains(x))
     {
@@ -66,38 +67,31 @@ bool Foam::sphCloudSurvey::domain::outside(const point& x) const
         {
             if (w.bounds.contains(x) && ((x - w.origin) & w.normal) > margin)
             {
-                return true;
+                return leaked;
             }
         }
-        return false;
+        return inside;
     }
-    if (!openTop) return true;
+    if (!openTop) return leaked;
 
-    // Spray above an open top has not gone through a wall, nor has spray
-    // that went on over a wall's top edge
-    const bool above =
-        upIsPositive ? x[up] > bounds.max()[up] : x[up] < bounds.min()[up];
-    return !above && !overTheTop(x);
-}
-
-
-bool Foam::sphCloudSurvey::domain::overTheTop(const point& x) const
-{
-    if (!openTop || bounds.contains(x)) return false;
-    // The mesh's top less the margin (the box holds the margin twice)
-    const bool high =
-        upIsPositive
-      ? x[up] > bounds.max()[up] - 2*margin
-      : x[up] < bounds.min()[up] + 2*margin;
-    if (!high) return false;
+    bool beside = false;
     for (direction d = 0; d < vector::nComponents; ++d)
     {
         if (d != up && (x[d] < bounds.min()[d] || x[d] > bounds.max()[d]))
         {
-            return true;
+            beside = true;
         }
     }
-    return false;
+    // Beside the box: over a wall's top edge if no lower than the mesh's
+    // top less the margin (the box holds the margin twice), else through
+    // the wall; above it, spray
+    const scalar top = upIsPositive ? bounds.max()[up] : -bounds.min()[up];
+    const scalar height = upIsPositive ? x[up] : -x[up];
+    if (beside)
+    {
+        return height > top - 2*margin ? overTheTop : leaked;
+    }
+    return height > top ? inside : leaked;
 }
 
 
@@ -159,13 +153,16 @@ Foam::sphCloudSurvey::sphCloudSurvey
             s.kineticEnergy += 0.5*m*u2;
             s.potentialEnergy -= m*(g & P.x[i]);
 
-            if (D.outside(P.x[i]))
+            switch (D.where(P.x[i]))
             {
-                if (s.nOutside++ == 0) s.firstOutside = i;
-            }
-            else if (D.overTheTop(P.x[i]))
-            {
-                ++s.nOverTheTop;
+                case domain::leaked:
+                    if (s.nOutside++ == 0) s.firstOutside = i;
+                    break;
+                case domain::overTheTop:
+                    ++s.nOverTheTop;
+                    break;
+                case domain::inside:
+                    break;
             }
         }
     }

@@ -86,14 +86,19 @@ struct sphCloudSurvey
             const scalar margin
         );
 
-        //- Whether a fluid particle at x has left the domain through a
-        //  wall (a leak; not spray that has gone over a wall's top)
-        bool outside(const point& x) const;
+        //- Where a fluid particle can be
+        enum place
+        {
+            inside,         //- in the tank, or spray above an open top
+            leaked,         //- through a wall: outside the box, or behind
+                            //  a wall's plane within its faces' box
+            overTheTop      //- over a wall's top edge: with an open top,
+                            //  beside the box and no lower than its top
+                            //  less the margin (to be removed)
+        };
 
-        //- Whether a fluid particle at x has gone over the top of a wall:
-        //  with an open top, beside the mesh's box and no lower than its
-        //  top less the margin (spray that left the tank, to be removed)
-        bool overTheTop(const point& x) const;
+        //- Where a fluid particle at x is
+        place where(const point& x) const;
     };
 
     scalar fluidMass = 0;
